@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(radvio VERSION 0.1.0 LANGUAGES C CXX)
+
+# A library per folder, one dependency direction:
+#   estimator  <-  sensors  <-  scenes  <-  sim  <-  tools
+#   (eval: metrics, depends on nothing of ours but estimator's time/pose types)
+# The estimator links neither MuJoCo nor OSMesa nor sim/sensors; test/unit/architecture_check.cmake
+# fails if a file under estimator/ includes their headers.
+
+option(RVIO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RVIO_BUILD_TOOLS "Build the radvio program" ON)
+option(RVIO_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(cmake/RvioOptions.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc features2d imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Threads REQUIRED)
+
+add_subdirectory(estimator)
+add_subdirectory(eval)
+add_subdirectory(sensors)
+add_subdirectory(scenes)
+add_subdirectory(sim)
+if(RVIO_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(RVIO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(test)
+endif()

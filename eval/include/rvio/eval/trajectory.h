@@ -1,0 +1,31 @@
+// Stamped body poses and the TUM trajectory format.
+//
+// TUM: one pose per line, "t tx ty tz qx qy qz qw" (seconds with 9 decimals, position of B in I,
+// Hamilton quaternion q_IB scalar-last), '#' starts a comment line.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "rvio/time.h"
+
+namespace rvio::eval {
+
+struct StampedPose {
+  TimeNs t_ns = 0;
+  Eigen::Vector3d p_IB_I = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_IB = Eigen::Quaterniond::Identity();
+};
+
+using Trajectory = std::vector<StampedPose>;
+
+/// Writes a TUM file; throws std::runtime_error naming the path if it cannot be written.
+void writeTum(const std::string& path, const Trajectory& trajectory);
+
+/// Reads a TUM file; throws std::runtime_error naming the path and line on a malformed row,
+/// a non-finite value, a non-unit quaternion or decreasing stamps.
+Trajectory readTum(const std::string& path);
+
+}  // namespace rvio::eval

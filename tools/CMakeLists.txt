@@ -1,0 +1,17 @@
+# One program, `radvio`, with subcommands: each in its own cmd_<name>.cpp, registered statically.
+file(GLOB radvio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/radvio/*.cpp)
+add_executable(radvio ${radvio_sources})
+target_link_libraries(radvio PRIVATE sim sensors scenes eval estimator)
+rvio_target_defaults(radvio)
+target_compile_definitions(radvio PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(RVIO_BUILD_BENCHMARKS)
+  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  foreach(src ${bench_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE sim sensors scenes eval estimator)
+    rvio_target_defaults(${name})
+    target_compile_definitions(${name} PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()
