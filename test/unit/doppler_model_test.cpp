@@ -74,8 +74,10 @@ TEST(DopplerModel, AllFourJacobianBlocksMatchCentralDifferences) {
     DopplerJacobians J;
     predictRadialSpeed(mu, x, &J);
 
-    const auto dv = numericBlock(mu, x, [](DopplerModelInput& s, const Vector3d& d) { s.v_B += d; });
-    const auto dbg = numericBlock(mu, x, [](DopplerModelInput& s, const Vector3d& d) { s.b_g += d; });
+    const auto dv =
+        numericBlock(mu, x, [](DopplerModelInput& s, const Vector3d& d) { s.v_B += d; });
+    const auto dbg =
+        numericBlock(mu, x, [](DopplerModelInput& s, const Vector3d& d) { s.b_g += d; });
     const auto dp =
         numericBlock(mu, x, [](DopplerModelInput& s, const Vector3d& d) { s.p_BR_B += d; });
     const auto dth = numericBlock(

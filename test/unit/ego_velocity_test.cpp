@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-
 #include <cmath>
 
 #include "rvio/sensors/random.h"
@@ -131,8 +130,8 @@ TEST(EgoVelocity, ZeroVelocityDetection) {
   ScanSpec spec;
   spec.outlier_share = 0.2;
   spec.sigma_v_r = 0.005;
-  const EgoVelocityEstimate est = estimateEgoVelocity(syntheticScan(Vector3d::Zero(), spec),
-                                                      EgoVelocityConfig{});
+  const EgoVelocityEstimate est =
+      estimateEgoVelocity(syntheticScan(Vector3d::Zero(), spec), EgoVelocityConfig{});
   ASSERT_EQ(est.status, EgoVelocityStatus::kZeroVelocity);
   EXPECT_EQ(est.v_R, Vector3d::Zero());
   EXPECT_DOUBLE_EQ(est.P_R(1, 1), 0.025 * 0.025);
@@ -145,8 +144,8 @@ TEST(EgoVelocity, BodyVelocityInvertsTheRadarKinematics) {
   x.p_BR_B = Vector3d(0.1, 0.05, -0.08);
   x.q_BR = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()));
   const Eigen::Matrix3d P_R = Eigen::Vector3d(0.01, 0.02, 0.03).asDiagonal();
-  const BodyVelocity b = bodyVelocityFromRadar(radarVelocity(x), P_R, x.q_BR, x.p_BR_B,
-                                               x.omega_bar_B);
+  const BodyVelocity b =
+      bodyVelocityFromRadar(radarVelocity(x), P_R, x.q_BR, x.p_BR_B, x.omega_bar_B);
   EXPECT_LT((b.v_B - x.v_B).norm(), 1e-12);
   EXPECT_NEAR(b.P_B.trace(), 0.06, 1e-12);
   const Eigen::Matrix3d R = x.q_BR.toRotationMatrix();

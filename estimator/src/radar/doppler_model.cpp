@@ -19,7 +19,8 @@ Eigen::Vector3d radarVelocity(const DopplerModelInput& x) {
   return x.q_BR.conjugate() * w;
 }
 
-double predictRadialSpeed(const Eigen::Vector3d& mu_R, const DopplerModelInput& x,
+double predictRadialSpeed(const Eigen::Vector3d& mu_R,
+                          const DopplerModelInput& x,
                           DopplerJacobians* jacobians) {
   const Eigen::Vector3d u = radarVelocity(x);
   if (jacobians != nullptr) {
@@ -36,8 +37,9 @@ double predictRadialSpeed(const Eigen::Vector3d& mu_R, const DopplerModelInput& 
 std::optional<Eigen::Vector3d> interpolateGyro(const std::vector<ImuSample>& imu_sorted,
                                                TimeNs t_ns) {
   const auto after = std::lower_bound(
-      imu_sorted.begin(), imu_sorted.end(), t_ns,
-      [](const ImuSample& s, TimeNs t) { return s.t_ns < t; });
+      imu_sorted.begin(), imu_sorted.end(), t_ns, [](const ImuSample& s, TimeNs t) {
+        return s.t_ns < t;
+      });
   if (after == imu_sorted.end()) return std::nullopt;
   if (after->t_ns == t_ns) return after->gyr_B;
   if (after == imu_sorted.begin()) return std::nullopt;

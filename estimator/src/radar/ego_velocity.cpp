@@ -16,8 +16,8 @@ uint64_t nextRandom(uint64_t& state) {
 }
 
 struct LinearSystem {
-  Eigen::MatrixX3d H;  ///< rows mu_i^T
-  Eigen::VectorXd y;   ///< -v_r,i
+  Eigen::MatrixX3d H;      ///< rows mu_i^T
+  Eigen::VectorXd y;       ///< -v_r,i
   std::vector<int> index;  ///< point index in the scan
 };
 
@@ -76,7 +76,9 @@ double conditionNumber(const Eigen::Matrix3d& HtH) {
 }
 
 // ODR by Gauss-Newton on r_i = (y_i - mu_i^T v) / sqrt(s_i(v)) (see the header).
-void refineOdr(const LinearSystem& sys, const EgoVelocityConfig& config, Eigen::Vector3d& v,
+void refineOdr(const LinearSystem& sys,
+               const EgoVelocityConfig& config,
+               Eigen::Vector3d& v,
                Eigen::Matrix3d& P) {
   const Eigen::Index n = sys.y.size();
   Eigen::MatrixX3d var_x(n, 3);  // per-component bearing variances
@@ -120,11 +122,16 @@ int EgoVelocityConfig::ransacIterations() const {
 
 std::string toString(EgoVelocityStatus status) {
   switch (status) {
-    case EgoVelocityStatus::kOk: return "ok";
-    case EgoVelocityStatus::kZeroVelocity: return "zero_velocity";
-    case EgoVelocityStatus::kTooFewPoints: return "too_few_points";
-    case EgoVelocityStatus::kIllConditioned: return "ill_conditioned";
-    case EgoVelocityStatus::kSigmaTooLarge: return "sigma_too_large";
+    case EgoVelocityStatus::kOk:
+      return "ok";
+    case EgoVelocityStatus::kZeroVelocity:
+      return "zero_velocity";
+    case EgoVelocityStatus::kTooFewPoints:
+      return "too_few_points";
+    case EgoVelocityStatus::kIllConditioned:
+      return "ill_conditioned";
+    case EgoVelocityStatus::kSigmaTooLarge:
+      return "sigma_too_large";
   }
   return "unknown";
 }
@@ -156,8 +163,9 @@ EgoVelocityEstimate estimateEgoVelocity(const RadarScan& scan, const EgoVelocity
   std::vector<double> abs_vr(ys.size());
   std::transform(ys.begin(), ys.end(), abs_vr.begin(), [](double y) { return std::abs(y); });
   std::sort(abs_vr.begin(), abs_vr.end());
-  const size_t q = std::min(abs_vr.size() - 1, static_cast<size_t>(static_cast<double>(n) *
-                                                           (1.0 - config.allowed_outlier_share)));
+  const size_t q =
+      std::min(abs_vr.size() - 1,
+               static_cast<size_t>(static_cast<double>(n) * (1.0 - config.allowed_outlier_share)));
   if (abs_vr[q] < config.zero_velocity_threshold_mps) {
     out.status = EgoVelocityStatus::kZeroVelocity;
     out.P_R = Eigen::Matrix3d::Identity() * config.zero_velocity_sigma_mps *
@@ -194,13 +202,15 @@ EgoVelocityEstimate estimateEgoVelocity(const RadarScan& scan, const EgoVelocity
   out.v_R = v;
   out.P_R = P;
   const bool sigma_ok = (P.diagonal().array().sqrt() < config.max_sigma_mps.array()).all();
-  out.status = sigma_ok && v.allFinite() ? EgoVelocityStatus::kOk
-                                         : EgoVelocityStatus::kSigmaTooLarge;
+  out.status =
+      sigma_ok && v.allFinite() ? EgoVelocityStatus::kOk : EgoVelocityStatus::kSigmaTooLarge;
   return out;
 }
 
-BodyVelocity bodyVelocityFromRadar(const Eigen::Vector3d& v_R, const Eigen::Matrix3d& P_R,
-                                   const Eigen::Quaterniond& q_BR, const Eigen::Vector3d& p_BR_B,
+BodyVelocity bodyVelocityFromRadar(const Eigen::Vector3d& v_R,
+                                   const Eigen::Matrix3d& P_R,
+                                   const Eigen::Quaterniond& q_BR,
+                                   const Eigen::Vector3d& p_BR_B,
                                    const Eigen::Vector3d& omega_B) {
   const Eigen::Matrix3d R_BR = q_BR.toRotationMatrix();
   BodyVelocity out;

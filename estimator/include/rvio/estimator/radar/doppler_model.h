@@ -30,18 +30,18 @@ namespace rvio::estimator::radar {
 
 /// The four non-zero Jacobian blocks of h.
 struct DopplerJacobians {
-  Eigen::RowVector3d d_v_B;        ///< w.r.t. the body velocity v_IB_B
-  Eigen::RowVector3d d_b_g;        ///< w.r.t. the gyro bias
-  Eigen::RowVector3d d_p_BR_B;     ///< w.r.t. the radar lever arm
-  Eigen::RowVector3d d_theta_BR;   ///< w.r.t. δθ_R of q_BR = q̂_BR ⊗ Exp(δθ_R)
+  Eigen::RowVector3d d_v_B;       ///< w.r.t. the body velocity v_IB_B
+  Eigen::RowVector3d d_b_g;       ///< w.r.t. the gyro bias
+  Eigen::RowVector3d d_p_BR_B;    ///< w.r.t. the radar lever arm
+  Eigen::RowVector3d d_theta_BR;  ///< w.r.t. δθ_R of q_BR = q̂_BR ⊗ Exp(δθ_R)
 };
 
 /// The quantities h depends on.
 struct DopplerModelInput {
-  Eigen::Vector3d v_B = Eigen::Vector3d::Zero();        ///< body velocity v_IB_B, m/s
-  Eigen::Vector3d b_g = Eigen::Vector3d::Zero();        ///< gyro bias, rad/s
+  Eigen::Vector3d v_B = Eigen::Vector3d::Zero();          ///< body velocity v_IB_B, m/s
+  Eigen::Vector3d b_g = Eigen::Vector3d::Zero();          ///< gyro bias, rad/s
   Eigen::Vector3d omega_bar_B = Eigen::Vector3d::Zero();  ///< raw gyro at mid-chirp, rad/s
-  Eigen::Vector3d p_BR_B = Eigen::Vector3d::Zero();     ///< radar lever arm, m
+  Eigen::Vector3d p_BR_B = Eigen::Vector3d::Zero();       ///< radar lever arm, m
   Eigen::Quaterniond q_BR = Eigen::Quaterniond::Identity();
 };
 
@@ -50,7 +50,8 @@ Eigen::Vector3d radarVelocity(const DopplerModelInput& x);
 
 /// Predicted radial speed h = -mu_R^T v_R of a static target with unit bearing mu_R; fills the
 /// Jacobian blocks when `jacobians` is given.
-double predictRadialSpeed(const Eigen::Vector3d& mu_R, const DopplerModelInput& x,
+double predictRadialSpeed(const Eigen::Vector3d& mu_R,
+                          const DopplerModelInput& x,
                           DopplerJacobians* jacobians = nullptr);
 
 /// Gyro linearly interpolated at t_ns from time-sorted samples; nullopt unless two samples
@@ -65,7 +66,7 @@ struct RadarPointFilter {
   double range_max_m = 1e9;
   double azimuth_max_rad = 60.0 * M_PI / 180.0;    ///< |atan2(y, x)| limit
   double elevation_max_rad = 60.0 * M_PI / 180.0;  ///< |atan2(z, hypot(x, y))| limit
-  double snr_min_db = -1e9;  ///< RadVIO has no SNR filter; REVE uses 5 dB
+  double snr_min_db = -1e9;                        ///< RadVIO has no SNR filter; REVE uses 5 dB
 
   /// True when the point is finite and inside every limit.
   bool accepts(const RadarPoint& point) const;

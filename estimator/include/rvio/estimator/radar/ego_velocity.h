@@ -38,20 +38,20 @@ struct EgoVelocityConfig {
   double allowed_outlier_share = 0.25;
   double zero_velocity_sigma_mps = 0.025;
   // RANSAC
-  double outlier_probability = 0.4;  ///< p_o
+  double outlier_probability = 0.4;       ///< p_o
   double success_probability = 0.999999;  ///< p_s (REVE demo 0.9999)
-  double inlier_threshold_mps = 0.25;  ///< |residual| bound (REVE demo 0.15)
+  double inlier_threshold_mps = 0.25;     ///< |residual| bound (REVE demo 0.15)
   uint64_t seed = 1;  ///< with the scan stamp, seeds the sample draws (same input, same result)
   // refit
-  double max_condition_number = 1e3;  ///< cond(H^T H)
+  double max_condition_number = 1e3;                 ///< cond(H^T H)
   Eigen::Vector3d sigma_offset_mps{0.05, 0.1, 0.1};  ///< added to the σ (REVE demo 0.025/0.05/0.05)
-  Eigen::Vector3d max_sigma_mps{0.5, 0.5, 0.5};     ///< reject above (REVE demo 0.2/0.15/0.2)
+  Eigen::Vector3d max_sigma_mps{0.5, 0.5, 0.5};      ///< reject above (REVE demo 0.2/0.15/0.2)
   // ODR
   bool use_odr = true;
-  int odr_min_inliers = 10;  ///< ODR needs MORE inliers than this
+  int odr_min_inliers = 10;        ///< ODR needs MORE inliers than this
   double odr_min_speed_mps = 1.5;  ///< REVE demo 4.0
   double odr_sigma_v_r_mps = 0.125;
-  double odr_sigma_bearing_base_rad = 2.0 * M_PI / 180.0;   ///< σ_x = base + scale (1 - |mu_j|)
+  double odr_sigma_bearing_base_rad = 2.0 * M_PI / 180.0;  ///< σ_x = base + scale (1 - |mu_j|)
   double odr_sigma_bearing_scale_rad = 10.0 * M_PI / 180.0;
   int odr_max_iterations = 20;
 
@@ -61,8 +61,8 @@ struct EgoVelocityConfig {
 
 enum class EgoVelocityStatus {
   kOk,
-  kZeroVelocity,   ///< stationary: v_R = 0 with the zero-velocity σ
-  kTooFewPoints,   ///< fewer than 3 valid points, or fewer than 4 inliers (no covariance)
+  kZeroVelocity,    ///< stationary: v_R = 0 with the zero-velocity σ
+  kTooFewPoints,    ///< fewer than 3 valid points, or fewer than 4 inliers (no covariance)
   kIllConditioned,  ///< cond(H^T H) above the limit
   kSigmaTooLarge,   ///< some σ above max_sigma
 };
@@ -94,8 +94,10 @@ struct BodyVelocity {
 };
 
 /// v_B = R_BR v_R - omega_B x p_BR_B,  P_B = R_BR P_R R_BR^T (omega bias-corrected).
-BodyVelocity bodyVelocityFromRadar(const Eigen::Vector3d& v_R, const Eigen::Matrix3d& P_R,
-                                   const Eigen::Quaterniond& q_BR, const Eigen::Vector3d& p_BR_B,
+BodyVelocity bodyVelocityFromRadar(const Eigen::Vector3d& v_R,
+                                   const Eigen::Matrix3d& P_R,
+                                   const Eigen::Quaterniond& q_BR,
+                                   const Eigen::Vector3d& p_BR_B,
                                    const Eigen::Vector3d& omega_B);
 
 }  // namespace rvio::estimator::radar

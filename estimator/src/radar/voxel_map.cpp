@@ -1,0 +1,140 @@
+#include "rvio/estimator/radar/voxel_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rvio::estimator::radar {
+namespace {
+
+// Projected footprint of one voxel in the image.
+struct Footprint {
+  VoxelKey key;
+  double u_min, u_max, v_min, v_max;
+  double distance_m;  ///< from the camera centre to the voxel mean
+  int points;
+};
+
+bool overlaps(const Footprint& f, double u0, double u1, double v0, double v1) {
+  return f.u_max >= u0 && f.u_min <= u1 && f.v_max >= v0 && f.v_min <= v1;
+}
+
+}  // namespace
+
+VoxelMap::VoxelMap(VoxelMapConfig config) : config_(config) {}
+
+VoxelKey VoxelMap::keyOf(const Eigen::Vector3d& p_I) const {
+  const Eigen::Vector3d s = p_I / config_.leaf_m;
+  return {static_cast<int64_t>(std::floor(s.x())),
+          static_cast<int64_t>(std::floor(s.y())),
+          static_cast<int64_t>(std::floor(s.z()))};
+}
+
+bool VoxelMap::insert(const Eigen::Vector3d& p_I) {
+  if (!p_I.allFinite()) return false;
+  Voxel& voxel = voxels_[keyOf(p_I)];
+  if (static_cast<int>(voxel.points_I.size()) >= config_.max_points_per_voxel) return false;
+  const double min_sq = config_.min_point_spacing_m * config_.min_point_spacing_m;
+  for (const Eigen::Vector3d& q : voxel.points_I) {
+    if ((q - p_I).squaredNorm() < min_sq) return false;
+  }
+  voxel.points_I.push_back(p_I);
+  voxel.sum_I += p_I;
+  return true;
+}
+
+size_t VoxelMap::pruneFarFrom(const Eigen::Vector3d& p_IB_I) {
+  const double max_sq = config_.max_range_m * config_.max_range_m;
+  size_t erased = 0;
+  for (auto it = voxels_.begin(); it != voxels_.end();) {
+    if (it->second.points_I.empty() || (it->second.mean() - p_IB_I).squaredNorm() > max_sq) {
+      it = voxels_.erase(it);
+      ++erased;
+    } else {
+      ++it;
+    }
+  }
+  return erased;
+}
+
+size_t VoxelMap::pointCount() const {
+  size_t n = 0;
+  for (const auto& [key, voxel] : voxels_) n += voxel.points_I.size();
+  return n;
+}
+
+const Voxel* VoxelMap::find(const Eigen::Vector3d& p_I) const {
+  const auto it = voxels_.find(keyOf(p_I));
+  return it == voxels_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::optional<double>> VoxelMap::initialDistances(
+    const std::vector<Eigen::Vector2d>& pixels,
+    const PinholeIntrinsics& camera,
+    const CameraPose& pose) {
+  std::vector<std::optional<double>> out(pixels.size());
+  if (pixels.empty() || voxels_.empty()) return out;
+
+  // footprints of the voxels that reach into the image (computed once for all features)
+  const Eigen::Matrix3d R_CI = pose.q_IC.conjugate().toRotationMatrix();
+  std::vector<Footprint> footprints;
+  for (const auto& [key, voxel] : voxels_) {
+    if (voxel.points_I.empty()) continue;
+    Footprint f{key,
+                INFINITY,
+                -INFINITY,
+                INFINITY,
+                -INFINITY,
+                0.0,
+                static_cast<int>(voxel.points_I.size())};
+    bool in_front = false;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner_I =
+          config_.leaf_m * Eigen::Vector3d(static_cast<double>(key.x + (c & 1)),
+                                           static_cast<double>(key.y + ((c >> 1) & 1)),
+                                           static_cast<double>(key.z + ((c >> 2) & 1)));
+      const Eigen::Vector3d p_C = R_CI * (corner_I - pose.p_IC_I);
+      if (p_C.z() <= 1e-6) continue;
+      in_front = true;
+      const double u = camera.fx * p_C.x() / p_C.z() + camera.cx;
+      const double v = camera.fy * p_C.y() / p_C.z() + camera.cy;
+      f.u_min = std::min(f.u_min, u);
+      f.u_max = std::max(f.u_max, u);
+      f.v_min = std::min(f.v_min, v);
+      f.v_max = std::max(f.v_max, v);
+    }
+    if (!in_front) continue;
+    if (!overlaps(f, -0.5, camera.width - 0.5, -0.5, camera.height - 0.5)) continue;
+    f.distance_m = (voxel.mean() - pose.p_IC_I).norm();
+    footprints.push_back(f);
+  }
+
+  // per feature: the nearest well-filled candidate; farther candidates are occluded
+  std::vector<bool> erased(footprints.size(), false);
+  const double h = config_.patch_half_size_px;
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    const Eigen::Vector2d& px = pixels[i];
+    std::vector<size_t> candidates;
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < footprints.size(); ++k) {
+      if (erased[k] || !overlaps(footprints[k], px.x() - h, px.x() + h, px.y() - h, px.y() + h)) {
+        continue;
+      }
+      candidates.push_back(k);
+      if (footprints[k].points >= config_.min_points_for_depth) {
+        best = std::min(best, footprints[k].distance_m);
+      }
+    }
+    if (!std::isfinite(best)) continue;
+    out[i] = best;
+    for (size_t k : candidates) {
+      if (footprints[k].distance_m > best + config_.leaf_m) {
+        erased[k] = true;
+        voxels_.erase(footprints[k].key);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace rvio::estimator::radar
