@@ -1,10 +1,12 @@
 #include "rvio/eval/trajectory.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace rvio::eval {
 
@@ -24,7 +26,20 @@ void writeTum(const std::string& path, const Trajectory& trajectory) {
   if (std::fclose(f) != 0) throw std::runtime_error(path + ": write failed");
 }
 
-Trajectory readTum(const std::string& path) {
+namespace {
+
+// One number token; from_chars is locale-independent and reads nan/inf.
+bool parseNumber(const std::string& token, double& value) {
+  const char* begin = token.data();
+  const char* end = token.data() + token.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto r = std::from_chars(begin, end, value);
+  return r.ec == std::errc() && r.ptr == end;
+}
+
+}  // namespace
+
+Trajectory readTum(const std::string& path, NonFiniteValues non_finite) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot be opened");
   Trajectory out;
@@ -32,35 +47,41 @@ Trajectory readTum(const std::string& path) {
   int line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
-    if (line.empty() || line[0] == '#') continue;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') continue;
+    const auto where = [&] { return path + ":" + std::to_string(line_no) + ": "; };
     std::istringstream s(line);
+    std::vector<std::string> tokens;
+    for (std::string token; s >> token;) tokens.push_back(token);
+    if (tokens.size() != 8) {
+      throw std::runtime_error(where() + "expected 8 numbers 't tx ty tz qx qy qz qw', got " +
+                               std::to_string(tokens.size()) + " columns");
+    }
     double v[8];
+    bool all_finite = true;
     for (int i = 0; i < 8; ++i) {
-      if (!(s >> v[i])) {
-        throw std::runtime_error(path + ":" + std::to_string(line_no) +
-                                 ": expected 8 numbers 't tx ty tz qx qy qz qw'");
+      if (!parseNumber(tokens[i], v[i])) {
+        throw std::runtime_error(where() + "column " + std::to_string(i + 1) + " '" + tokens[i] +
+                                 "' is not a number");
       }
       if (!std::isfinite(v[i])) {
-        throw std::runtime_error(path + ":" + std::to_string(line_no) + ": non-finite value");
+        if (i == 0) throw std::runtime_error(where() + "non-finite timestamp");
+        if (non_finite == NonFiniteValues::kReject) {
+          throw std::runtime_error(where() + "non-finite value");
+        }
+        all_finite = false;
       }
-    }
-    std::string extra;
-    if (s >> extra) {
-      throw std::runtime_error(path + ":" + std::to_string(line_no) +
-                               ": more than 8 columns (expected 't tx ty tz qx qy qz qw')");
     }
     StampedPose p;
     p.t_ns = secondsToNs(v[0]);
     p.p_IB_I = Eigen::Vector3d(v[1], v[2], v[3]);
     const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
-    if (std::abs(q.norm() - 1.0) > 1e-3) {
-      throw std::runtime_error(path + ":" + std::to_string(line_no) +
-                               ": quaternion is not unit length");
+    if (all_finite && std::abs(q.norm() - 1.0) > 1e-3) {
+      throw std::runtime_error(where() + "quaternion is not unit length");
     }
-    p.q_IB = q.normalized();
+    p.q_IB = all_finite ? q.normalized() : q;
     if (!out.empty() && p.t_ns <= out.back().t_ns) {
-      throw std::runtime_error(path + ":" + std::to_string(line_no) +
-                               ": timestamps must increase strictly");
+      throw std::runtime_error(where() + "timestamps must increase strictly");
     }
     out.push_back(p);
   }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "rvio/eval/trajectory.h"
@@ -35,4 +36,43 @@ TEST(Tum, MalformedRowNamesLine) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("bad.tum:3"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+std::string tumError(const std::string& name, const std::string& text,
+                     NonFiniteValues non_finite = NonFiniteValues::kReject) {
+  const std::string path = std::string(RVIO_TEST_TMP_DIR) + "/" + name;
+  std::ofstream(path) << text;
+  try {
+    readTum(path, non_finite);
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    return what.substr(what.rfind('/') + 1);
+  }
+  return "accepted";
+}
+}  // namespace
+
+TEST(Tum, BadFilesGetClearErrors) {
+  EXPECT_EQ(tumError("words.tum", "0 0 0 0 0 0 0 1\n1 0 zero 0 0 0 0 1\n"),
+            "words.tum:2: column 3 'zero' is not a number");
+  EXPECT_EQ(tumError("nine.tum", "0 0 0 0 0 0 0 1 7\n"),
+            "nine.tum:1: expected 8 numbers 't tx ty tz qx qy qz qw', got 9 columns");
+  EXPECT_EQ(tumError("back.tum", "1 0 0 0 0 0 0 1\n0.5 0 0 0 0 0 0 1\n"),
+            "back.tum:2: timestamps must increase strictly");
+  EXPECT_EQ(tumError("quat.tum", "0 0 0 0 0 0 0 2\n"), "quat.tum:1: quaternion is not unit length");
+  EXPECT_EQ(tumError("nan.tum", "0 0 0 0 0 0 0 1\n1 nan 0 0 0 0 0 1\n"),
+            "nan.tum:2: non-finite value");
+  EXPECT_EQ(tumError("nant.tum", "nan 0 0 0 0 0 0 1\n", NonFiniteValues::kAccept),
+            "nant.tum:1: non-finite timestamp");
+  const std::string missing = std::string(RVIO_TEST_TMP_DIR) + "/does_not_exist.tum";
+  EXPECT_THROW(readTum(missing), std::runtime_error);
+}
+
+TEST(Tum, NonFinitePosesCanBeAcceptedForClassification) {
+  const std::string path = std::string(RVIO_TEST_TMP_DIR) + "/blowup.tum";
+  std::ofstream(path) << "0 0 0 0 0 0 0 1\r\n\n  \n1 nan inf 0 0 0 0 1\n";
+  const Trajectory t = readTum(path, NonFiniteValues::kAccept);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_TRUE(std::isnan(t[1].p_IB_I.x()));
 }

@@ -24,8 +24,12 @@ using Trajectory = std::vector<StampedPose>;
 /// Writes a TUM file; throws std::runtime_error naming the path if it cannot be written.
 void writeTum(const std::string& path, const Trajectory& trajectory);
 
+/// Whether readTum accepts nan/inf in a pose (an estimate that blew up is a result to classify as
+/// failed, not a malformed file). Stamps must always be finite.
+enum class NonFiniteValues { kReject, kAccept };
+
 /// Reads a TUM file; throws std::runtime_error naming the path and line on a malformed row,
-/// a non-finite value, a non-unit quaternion or decreasing stamps.
-Trajectory readTum(const std::string& path);
+/// a non-finite value (unless accepted), a non-unit quaternion or non-increasing stamps.
+Trajectory readTum(const std::string& path, NonFiniteValues non_finite = NonFiniteValues::kReject);
 
 }  // namespace rvio::eval

@@ -1,0 +1,39 @@
+// Failure classification: a failed configuration is a result (the table's ×), never a crash.
+//
+// A configuration fails, in this order of checks, when
+//   1. the estimator reported itself diverged;
+//   2. it produced no pose, or no pose within the association tolerance of a ground-truth stamp;
+//   3. any estimated pose is not finite (NaN or ±inf);
+//   4. the estimate stops early: the associated stamps span < min_time_coverage of the ground
+//      truth's time span;
+//   5. it diverged: after origin alignment some position error exceeds
+//        max(min_divergence_error_m, divergence_fraction_of_path × L)  (default max(10 m, 0.5·L)),
+//      or a speed between consecutive estimated poses exceeds max_speed_mps (default 50 m/s, four
+//      times the fastest scenario), which catches a blow-up before the position error grows.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "rvio/eval/trajectory.h"
+
+namespace rvio::eval {
+
+struct DivergenceBounds {
+  double min_divergence_error_m = 10.0;
+  double divergence_fraction_of_path = 0.5;
+  double max_speed_mps = 50.0;
+  double min_time_coverage = 0.9;
+};
+
+/// "t=12.300 s: x" naming the first non-finite pose, or nullopt.
+std::optional<std::string> findNonFinitePose(const Trajectory& trajectory);
+
+/// Checks 4 and 5 on associated trajectories (the estimate origin-aligned); the reason or nullopt.
+/// `reference_span_s` is the time span of the whole ground truth, `path_length_m` its length.
+std::optional<std::string> divergenceReason(const Trajectory& reference,
+                                            const Trajectory& aligned_estimate,
+                                            double reference_span_s, double path_length_m,
+                                            const DivergenceBounds& bounds);
+
+}  // namespace rvio::eval

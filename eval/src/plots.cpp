@@ -1,0 +1,25 @@
+#include "rvio/eval/plots.h"
+
+#include <unistd.h>
+
+namespace rvio::eval {
+
+std::string systemPython() {
+  const char* debian = "/usr/bin/python3";
+  return access(debian, X_OK) == 0 ? debian : "python3";
+}
+
+bool pythonHasModule(const std::string& python, const std::string& module) {
+  try {
+    return runProcess({python, "-c", "import " + module}).exit_code == 0;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+ProcessResult runPlotScript(const std::string& script, const std::string& run_dir,
+                            const std::string& python) {
+  return runProcess({python, script, run_dir});
+}
+
+}  // namespace rvio::eval

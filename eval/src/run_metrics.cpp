@@ -1,0 +1,280 @@
+#include "rvio/eval/run_metrics.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "rvio/eval/ape.h"
+#include "rvio/eval/drift.h"
+#include "rvio/eval/rpe.h"
+
+namespace rvio::eval {
+
+const ConfigurationMetrics* RunMetrics::find(const std::string& name) const {
+  for (const ConfigurationMetrics& c : configurations) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+namespace {
+
+void fail(ConfigurationMetrics& m, const std::string& reason) {
+  if (m.failed) return;  // keep the first reason
+  m.failed = true;
+  m.failure_reason = reason;
+}
+
+bool increasing(const Trajectory& t) {
+  for (size_t i = 1; i < t.size(); ++i) {
+    if (t[i].t_ns <= t[i - 1].t_ns) return false;
+  }
+  return true;
+}
+
+std::optional<double> rmseOf(const std::optional<ErrorStats>& s) {
+  if (!s) return std::nullopt;
+  return s->rmse;
+}
+
+}  // namespace
+
+ConfigurationMetrics evaluateConfiguration(const std::string& name, const Trajectory& reference,
+                                           const Trajectory& estimate,
+                                           const EvaluationOptions& options,
+                                           bool estimator_reported_divergence) {
+  if (reference.empty()) throw std::invalid_argument("evaluate: the ground truth has no pose");
+  if (!increasing(reference)) {
+    throw std::invalid_argument("evaluate: ground-truth stamps must increase strictly");
+  }
+  if (const auto bad = findNonFinitePose(reference)) {
+    throw std::invalid_argument("evaluate: ground truth has a " + *bad);
+  }
+  ConfigurationMetrics m;
+  m.name = name;
+  if (estimator_reported_divergence) fail(m, "the estimator reported itself diverged");
+  if (estimate.empty()) {
+    fail(m, "no estimated pose");
+    return m;
+  }
+  if (!increasing(estimate)) {
+    fail(m, "estimate stamps do not increase strictly");
+    return m;
+  }
+  if (const auto bad = findNonFinitePose(estimate)) {
+    fail(m, *bad);
+    return m;
+  }
+  const Association a = associate(reference, estimate, options.association);
+  if (a.estimate.empty()) {
+    std::ostringstream s;
+    s << "no estimated pose within " << nsToSeconds(options.association.max_difference_ns) * 1e3
+      << " ms of a ground-truth stamp";
+    fail(m, s.str());
+    return m;
+  }
+
+  const Trajectory aligned = alignOrigin(a.reference, a.estimate);
+  m.ape = computeStats(apeTranslationErrors(a.reference, aligned));
+
+  RpeOptions rpe;
+  rpe.delta_m = options.rpe_delta_m;
+  rpe.delta_tolerance = options.rpe_delta_tolerance;
+  m.rpe10 = computeStats(rpeTranslation(a.reference, aligned, rpe).errors);
+  rpe.pairing = RpePairing::kAllPairs;
+  rpe.distances_from = RpeDistancesFrom::kReference;
+  m.rpe10_all_pairs = computeStats(rpeTranslation(a.reference, aligned, rpe).errors);
+  m.ape_m = rmseOf(m.ape);
+  m.rpe10_m = rmseOf(m.rpe10);
+  m.rpe10_all_pairs_m = rmseOf(m.rpe10_all_pairs);
+
+  const double length = options.path_length_m.value_or(pathLength(reference));
+  if (length > 0.0) {
+    m.drift_cm_per_m = finalDriftCmPerM(a.reference, aligned, length);
+    m.return_to_start_cm_per_m = returnToStartCmPerM(a.estimate, length);
+  }
+  const double span_s = nsToSeconds(reference.back().t_ns - reference.front().t_ns);
+  if (const auto why = divergenceReason(a.reference, aligned, span_s, length, options.bounds)) {
+    fail(m, *why);
+  }
+  return m;
+}
+
+// ---- JSON ----
+
+namespace {
+
+Json orNull(const std::optional<double>& x) { return x ? Json(*x) : Json(); }
+
+Json statsJson(const std::optional<ErrorStats>& s) {
+  if (!s) return Json();
+  Json j = Json::object();
+  j.set("rmse", s->rmse);
+  j.set("mean", s->mean);
+  j.set("median", s->median);
+  j.set("std", s->std);
+  j.set("min", s->min);
+  j.set("max", s->max);
+  j.set("sse", s->sse);
+  j.set("count", static_cast<unsigned long>(s->count));
+  return j;
+}
+
+// Typed field access with errors that name the file and the dotted key.
+class Reader {
+ public:
+  Reader(const Json& obj, std::string file, std::string prefix = "")
+      : obj_(obj), file_(std::move(file)), prefix_(std::move(prefix)) {
+    if (obj.type() != Json::Type::kObject) error("", "must be an object");
+  }
+
+  [[noreturn]] void error(const std::string& key, const std::string& what) const {
+    std::string dotted = prefix_;
+    if (!key.empty()) dotted += (dotted.empty() ? "" : ".") + key;
+    throw JsonError(file_ + ": " + (dotted.empty() ? "document" : "'" + dotted + "'") + " " + what);
+  }
+
+  Reader child(const Json& obj, const std::string& key) const {
+    return Reader(obj, file_, prefix_.empty() ? key : prefix_ + "." + key);
+  }
+
+  const Json* get(const std::string& key) const { return obj_.find(key); }
+
+  std::optional<double> number(const std::string& key) const {
+    const Json* v = get(key);
+    if (!v || v->isNull()) return std::nullopt;
+    if (v->type() != Json::Type::kNumber) {
+      error(key, std::string("must be a number or null, got ") + jsonTypeName(v->type()));
+    }
+    return v->asNumber();
+  }
+
+  std::string string(const std::string& key, bool required) const {
+    const Json* v = get(key);
+    if (!v || v->isNull()) {
+      if (required) error(key, "is required");
+      return "";
+    }
+    if (v->type() != Json::Type::kString) {
+      error(key, std::string("must be a string, got ") + jsonTypeName(v->type()));
+    }
+    return v->asString();
+  }
+
+  std::optional<ErrorStats> stats(const std::string& key) const {
+    const Json* v = get(key);
+    if (!v || v->isNull()) return std::nullopt;
+    const Reader r = child(*v, key);
+    ErrorStats s;
+    const auto need = [&](const char* k) {
+      const auto x = r.number(k);
+      if (!x) r.error(k, "is required");
+      return *x;
+    };
+    s.rmse = need("rmse");
+    s.mean = need("mean");
+    s.median = need("median");
+    s.std = need("std");
+    s.min = need("min");
+    s.max = need("max");
+    s.sse = need("sse");
+    s.count = static_cast<size_t>(need("count"));
+    return s;
+  }
+
+  const Json* configurations() const {
+    const Json* v = get("configurations");
+    if (!v) error("configurations", "is required");
+    if (v->type() != Json::Type::kObject) error("configurations", "must be an object");
+    return v;
+  }
+
+ private:
+  const Json& obj_;
+  std::string file_, prefix_;
+};
+
+}  // namespace
+
+Json toJson(const RunMetrics& metrics) {
+  Json j = Json::object();
+  j.set("scenario", metrics.scenario);
+  j.set("length_m", orNull(metrics.length_m));
+  j.set("duration_s", orNull(metrics.duration_s));
+  j.set("real_time_factor", orNull(metrics.real_time_factor));
+  j.set("drift_variant", metrics.drift_variant);
+  Json configs = Json::object();
+  for (const ConfigurationMetrics& c : metrics.configurations) {
+    Json cj = Json::object();
+    cj.set("status", c.failed ? "failed" : "ok");
+    if (c.failed) cj.set("reason", c.failure_reason);
+    cj.set("ape_m", orNull(c.ape_m));
+    cj.set("rpe10_m", orNull(c.rpe10_m));
+    cj.set("rpe10_all_pairs_m", orNull(c.rpe10_all_pairs_m));
+    cj.set("drift_cm_per_m", orNull(c.drift_cm_per_m));
+    cj.set("return_to_start_cm_per_m", orNull(c.return_to_start_cm_per_m));
+    cj.set("ms_per_image", orNull(c.ms_per_image));
+    cj.set("ms_per_radar_scan", orNull(c.ms_per_radar_scan));
+    cj.set("ape", statsJson(c.ape));
+    cj.set("rpe10", statsJson(c.rpe10));
+    cj.set("rpe10_all_pairs", statsJson(c.rpe10_all_pairs));
+    configs.set(c.name, cj);
+  }
+  j.set("configurations", configs);
+  return j;
+}
+
+RunMetrics runMetricsFromJson(const Json& json, const std::string& source) {
+  const Reader r(json, source);
+  RunMetrics m;
+  m.scenario = r.string("scenario", true);
+  m.length_m = r.number("length_m");
+  m.duration_s = r.number("duration_s");
+  m.real_time_factor = r.number("real_time_factor");
+  m.drift_variant = r.string("drift_variant", false);
+  if (m.drift_variant.empty()) m.drift_variant = "final";
+  if (m.drift_variant != "final" && m.drift_variant != "return_to_start") {
+    r.error("drift_variant",
+            "must be \"final\" or \"return_to_start\", got \"" + m.drift_variant + "\"");
+  }
+  for (const auto& [name, cj] : r.configurations()->members()) {
+    const Reader c = r.child(cj, "configurations." + name);
+    ConfigurationMetrics cm;
+    cm.name = name;
+    const std::string status = c.string("status", true);
+    if (status != "ok" && status != "failed") {
+      c.error("status", "must be \"ok\" or \"failed\", got \"" + status + "\"");
+    }
+    cm.failed = status == "failed";
+    cm.failure_reason = c.string("reason", false);
+    cm.ape_m = c.number("ape_m");
+    cm.rpe10_m = c.number("rpe10_m");
+    cm.rpe10_all_pairs_m = c.number("rpe10_all_pairs_m");
+    cm.drift_cm_per_m = c.number("drift_cm_per_m");
+    cm.return_to_start_cm_per_m = c.number("return_to_start_cm_per_m");
+    cm.ms_per_image = c.number("ms_per_image");
+    cm.ms_per_radar_scan = c.number("ms_per_radar_scan");
+    cm.ape = c.stats("ape");
+    cm.rpe10 = c.stats("rpe10");
+    cm.rpe10_all_pairs = c.stats("rpe10_all_pairs");
+    m.configurations.push_back(cm);
+  }
+  return m;
+}
+
+void writeRunMetrics(const std::string& path, const RunMetrics& metrics) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot be written");
+  out << toJson(metrics).dump(2) << "\n";
+  if (!out.flush()) throw std::runtime_error(path + ": write failed");
+}
+
+RunMetrics readRunMetrics(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot be opened");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return runMetricsFromJson(Json::parse(text.str(), path), path);
+}
+
+}  // namespace rvio::eval

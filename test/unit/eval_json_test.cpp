@@ -1,0 +1,130 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "rvio/eval/json.h"
+#include "rvio/eval/run_metrics.h"
+
+using namespace rvio::eval;
+
+namespace {
+std::string parseError(const std::string& text) {
+  try {
+    Json::parse(text, "t.json");
+  } catch (const JsonError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+}  // namespace
+
+TEST(Json, ValuesRoundTripExactly) {
+  Json j = Json::object();
+  j.set("pi", M_PI);
+  j.set("tiny", 1e-300);
+  j.set("third", 1.0 / 3.0);
+  j.set("neg", -0.125);
+  j.set("int", 42);
+  j.set("text", "quote \" backslash \\ tab \t newline \n ctrl \x01 utf-8 ×");
+  j.set("flag", true);
+  j.set("none", nullptr);
+  Json arr = Json::array();
+  arr.push(1);
+  arr.push(Json::object());
+  arr.push(Json::array());
+  j.set("list", arr);
+  for (int indent : {0, 2}) {
+    const Json back = Json::parse(j.dump(indent));
+    EXPECT_TRUE(back == j) << j.dump(indent);
+    EXPECT_EQ(back.find("pi")->asNumber(), M_PI);
+    EXPECT_EQ(back.find("third")->asNumber(), 1.0 / 3.0);
+  }
+  EXPECT_EQ(Json(0.1).dump(), "0.1");  // shortest form, not 0.10000000000000001
+  EXPECT_EQ(Json(std::nan("")).dump(), "null");
+  EXPECT_EQ(Json::parse("\"\\u00d7\\ud83d\\ude00\"").asString(), "×\xF0\x9F\x98\x80");
+  const Json keep_order = Json::parse("{\"b\": 1, \"a\": 2}");
+  EXPECT_EQ(keep_order.members()[0].first, "b");
+}
+
+TEST(Json, MalformedInputNamesLineAndColumn) {
+  EXPECT_EQ(parseError("{\n  \"a\": 1,\n  \"b\" 2\n}"), "t.json:3:7: expected ':' after a key");
+  EXPECT_EQ(parseError("[1, 2,]"), "t.json:1:7: unexpected character ']', expected a value");
+  EXPECT_EQ(parseError("{\"a\": 1, \"a\": 2}"), "t.json:1:10: duplicate key \"a\"");
+  EXPECT_EQ(parseError("01"), "t.json:1:2: unexpected text after the JSON value");
+  EXPECT_EQ(parseError("1."), "t.json:1:3: malformed number: digits expected after '.'");
+  EXPECT_EQ(parseError("\"abc"), "t.json:1:5: unterminated string");
+  EXPECT_EQ(parseError("NaN"), "t.json:1:1: unexpected character 'N', expected a value");
+  EXPECT_EQ(parseError(""), "t.json:1:1: unexpected end of input, expected a value");
+  EXPECT_EQ(parseError("1e999"), "t.json:1:1: number out of range");
+  EXPECT_THROW(Json(1.0).asString(), JsonError);
+}
+
+TEST(RunMetricsJson, RoundTripThroughAFile) {
+  RunMetrics m;
+  m.scenario = "forest1";
+  m.length_m = 190.25;
+  m.duration_s = 61.5;
+  m.real_time_factor = 1.375;
+  m.drift_variant = "return_to_start";
+  ConfigurationMetrics ok;
+  ok.name = "radvio";
+  ok.ape_m = 0.744;
+  ok.rpe10_m = 0.068;
+  ok.rpe10_all_pairs_m = 0.07;
+  ok.drift_cm_per_m = 0.311;
+  ok.return_to_start_cm_per_m = 0.2;
+  ok.ms_per_image = 4.5;
+  ok.ms_per_radar_scan = 0.25;
+  ok.ape = ErrorStats{0.744, 0.6, 0.55, 0.2, 0.0, 1.9, 105.3, 1901};
+  ConfigurationMetrics bad;
+  bad.name = "vio";
+  bad.failed = true;
+  bad.failure_reason = "diverged: position error 120.0 m > bound 95.0 m at t=30.000 s";
+  m.configurations = {ok, bad};
+
+  const std::string path = std::string(RVIO_TEST_TMP_DIR) + "/metrics_roundtrip.json";
+  writeRunMetrics(path, m);
+  const RunMetrics r = readRunMetrics(path);
+  EXPECT_TRUE(toJson(r) == toJson(m)) << toJson(r).dump();
+  ASSERT_EQ(r.configurations.size(), 2u);
+  EXPECT_EQ(r.configurations[0].name, "radvio");
+  EXPECT_EQ(*r.find("radvio")->ape_m, 0.744);
+  EXPECT_EQ(r.find("radvio")->ape->count, 1901u);
+  EXPECT_FALSE(r.find("radvio")->rpe10.has_value());
+  EXPECT_TRUE(r.find("vio")->failed);
+  EXPECT_EQ(r.find("vio")->failure_reason, bad.failure_reason);
+  EXPECT_FALSE(r.find("vio")->ape_m.has_value());  // written as null
+  EXPECT_EQ(r.drift_variant, "return_to_start");
+
+  // the file carries the issue's field names
+  const Json j = toJson(m);
+  const Json& c = *j.find("configurations")->find("vio");
+  EXPECT_EQ(c.find("status")->asString(), "failed");
+  for (const char* key : {"ape_m", "rpe10_m", "rpe10_all_pairs_m", "drift_cm_per_m",
+                          "return_to_start_cm_per_m", "ms_per_image", "ms_per_radar_scan"}) {
+    EXPECT_TRUE(c.find(key)) << key;
+  }
+  for (const char* key : {"length_m", "duration_s", "real_time_factor"}) {
+    EXPECT_TRUE(j.find(key)) << key;
+  }
+}
+
+TEST(RunMetricsJson, BadFieldsAreNamed) {
+  const auto error = [](const std::string& text) {
+    try {
+      runMetricsFromJson(Json::parse(text), "m.json");
+    } catch (const JsonError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error("{\"configurations\": {}}"), "m.json: 'scenario' is required");
+  EXPECT_EQ(error("{\"scenario\": \"s\", \"length_m\": \"long\", \"configurations\": {}}"),
+            "m.json: 'length_m' must be a number or null, got a string");
+  EXPECT_EQ(error("{\"scenario\": \"s\", \"configurations\": {\"rio\": {\"status\": \"meh\"}}}"),
+            "m.json: 'configurations.rio.status' must be \"ok\" or \"failed\", got \"meh\"");
+  EXPECT_EQ(error("{\"scenario\": \"s\"}"), "m.json: 'configurations' is required");
+  EXPECT_THROW(readRunMetrics(std::string(RVIO_TEST_TMP_DIR) + "/no/such/metrics.json"),
+               std::runtime_error);
+}

@@ -1,0 +1,316 @@
+// Metrics against values worked out by hand on small fixtures (evo's definitions, see eval/*.h).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "rvio/eval/ape.h"
+#include "rvio/eval/association.h"
+#include "rvio/eval/drift.h"
+#include "rvio/eval/error_stats.h"
+#include "rvio/eval/rpe.h"
+#include "rvio/eval/run_metrics.h"
+
+using namespace rvio;
+using namespace rvio::eval;
+
+namespace {
+
+Eigen::Quaterniond yaw(double rad) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(rad, Eigen::Vector3d::UnitZ()));
+}
+
+StampedPose pose(double t_s, const Eigen::Vector3d& p, const Eigen::Quaterniond& q = yaw(0)) {
+  StampedPose s;
+  s.t_ns = secondsToNs(t_s);
+  s.p_IB_I = p;
+  s.q_IB = q;
+  return s;
+}
+
+// Straight line along x: pose k at t = k s, x = k·step.
+Trajectory line(int n, double step = 1.0) {
+  Trajectory t;
+  for (int k = 0; k < n; ++k) t.push_back(pose(k, Eigen::Vector3d(k * step, 0, 0)));
+  return t;
+}
+
+std::vector<double> apeOf(const Trajectory& ref, const Trajectory& est) {
+  return apeTranslationErrors(ref, alignOrigin(ref, est));
+}
+
+}  // namespace
+
+TEST(Stats, HandComputed) {
+  // errors 1, 2, 3, 4: mean 2.5, median 2.5, sse 30, rmse √7.5, population std √1.25
+  const auto s = computeStats({4, 1, 3, 2});
+  ASSERT_TRUE(s);
+  EXPECT_DOUBLE_EQ(s->mean, 2.5);
+  EXPECT_DOUBLE_EQ(s->median, 2.5);
+  EXPECT_DOUBLE_EQ(s->sse, 30.0);
+  EXPECT_DOUBLE_EQ(s->rmse, std::sqrt(7.5));
+  EXPECT_DOUBLE_EQ(s->std, std::sqrt(1.25));
+  EXPECT_EQ(s->min, 1.0);
+  EXPECT_EQ(s->max, 4.0);
+  EXPECT_EQ(s->count, 4u);
+  EXPECT_DOUBLE_EQ(computeStats({5, 1, 3})->median, 3.0);
+  EXPECT_FALSE(computeStats({}));
+}
+
+TEST(Ape, IdentityIsZero) {
+  const Trajectory t = line(41);
+  for (double e : apeOf(t, t)) EXPECT_EQ(e, 0.0);
+  const ConfigurationMetrics m = evaluateConfiguration("x", t, t);
+  EXPECT_FALSE(m.failed) << m.failure_reason;
+  EXPECT_EQ(*m.ape_m, 0.0);
+  EXPECT_EQ(*m.rpe10_m, 0.0);
+  EXPECT_EQ(*m.drift_cm_per_m, 0.0);
+}
+
+TEST(Ape, PureOffsetIsRemovedByOriginAlignment) {
+  const Trajectory ref = line(30);
+  Trajectory est = ref;
+  for (auto& p : est) p.p_IB_I += Eigen::Vector3d(5, -2, 3);
+  for (double e : apeOf(ref, est)) EXPECT_NEAR(e, 0.0, 1e-12);
+  const ConfigurationMetrics m = evaluateConfiguration("x", ref, est);
+  EXPECT_NEAR(*m.ape_m, 0.0, 1e-12);
+  EXPECT_NEAR(*m.drift_cm_per_m, 0.0, 1e-12);
+  // return-to-start ignores ground truth: ‖p_N − p_0‖ / L = 29 / 29 → 100 cm/m
+  EXPECT_NEAR(*m.return_to_start_cm_per_m, 100.0, 1e-12);
+}
+
+TEST(Ape, WholeTrajectoryRotatedIsRemoved) {
+  // the estimate is the reference seen in a frame yawed by 90° and shifted: T = Q0·P0⁻¹ undoes it
+  const Trajectory ref = line(10);
+  Trajectory est;
+  const Eigen::Quaterniond r = yaw(M_PI / 2);
+  for (const auto& p : ref) est.push_back(pose(nsToSeconds(p.t_ns), r * p.p_IB_I + Eigen::Vector3d(1, 1, 0), r * p.q_IB));
+  for (double e : apeOf(ref, est)) EXPECT_NEAR(e, 0.0, 1e-12);
+}
+
+TEST(Ape, RotationAtTheStartGrowsLinearly) {
+  // Positions right, but the initial heading wrong by 90°: aligning by the first pose turns the
+  // whole estimate by −90° about p0 = 0, so pose k at (k,0,0) lands at (0,−k,0): eₖ = k·√2.
+  // k = 0..4: RMSE = √2·√(30/5) = √12, mean = 2√2, median = 2√2, std = √2·√2 = 2, max = 4√2.
+  Trajectory ref = line(5), est = line(5);
+  for (auto& p : est) p.q_IB = yaw(M_PI / 2);
+  const auto e = apeOf(ref, est);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(e[k], k * std::sqrt(2.0), 1e-12);
+  const auto s = computeStats(e);
+  EXPECT_NEAR(s->rmse, std::sqrt(12.0), 1e-12);
+  EXPECT_NEAR(s->mean, 2 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(s->median, 2 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(s->std, 2.0, 1e-12);
+  EXPECT_NEAR(s->max, 4 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(s->sse, 60.0, 1e-10);
+}
+
+TEST(Rpe, HeadingErrorAtSegmentStartLeaksIntoTranslation) {
+  // constant 90° heading error on a straight line: every 10 m segment is seen rotated, so the
+  // relative translation error is ‖R(−90°)(10,0,0) − (10,0,0)‖ = 10√2 per pair
+  Trajectory ref = line(41), est = line(41);
+  for (auto& p : est) p.q_IB = yaw(M_PI / 2);
+  const RpeResult r = rpeTranslation(ref, est, RpeOptions{});
+  ASSERT_EQ(r.pairs.size(), 3u);  // boundaries at 10, 20, 30, 40
+  for (double e : r.errors) EXPECT_NEAR(e, 10 * std::sqrt(2.0), 1e-12);
+}
+
+TEST(Drift, ConstantDrift) {
+  // reference along x at 1 m per pose for 100 m; the estimate slides sideways 5 cm per metre:
+  // eₖ = 0.05·k, APE RMSE = 0.05·√(mean k², k = 0..100) = 0.05·√3350,
+  // final drift = 5 m / 100 m = 5 cm/m; RPE: every 10 m segment is 0.5 m off; all pairs from the
+  // reference: i = 0..90 (j = i + 10, 0.5 m) and i = 91 (9 m left, within ±1 m: 0.45 m).
+  const Trajectory ref = line(101);
+  Trajectory est = ref;
+  for (size_t k = 0; k < est.size(); ++k) est[k].p_IB_I.y() = 0.05 * static_cast<double>(k);
+  const ConfigurationMetrics m = evaluateConfiguration("x", ref, est);
+  EXPECT_FALSE(m.failed) << m.failure_reason;
+  EXPECT_NEAR(*m.ape_m, 0.05 * std::sqrt(3350.0), 1e-12);
+  EXPECT_NEAR(*m.drift_cm_per_m, 5.0, 1e-12);
+  EXPECT_NEAR(*m.rpe10_m, 0.5, 1e-12);
+  EXPECT_EQ(m.rpe10->count, 9u);  // estimate steps 1.00125 m: boundaries at 10, 20, ..., 100
+  EXPECT_NEAR(*m.rpe10_all_pairs_m, std::sqrt((91 * 0.25 + 0.45 * 0.45) / 92), 1e-12);
+  EXPECT_EQ(m.rpe10_all_pairs->count, 92u);
+}
+
+TEST(Drift, ReturnToStartOnALoop) {
+  // 10 m square flown back to the start (L = 40 m); the estimate ends 0.2 m from its start:
+  // return-to-start = 0.2 / 40 × 100 = 0.5 cm/m
+  Trajectory loop;
+  const Eigen::Vector3d corners[] = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}, {0, 0, 0}};
+  for (int c = 0; c < 4; ++c) {
+    for (int k = 0; k < 10; ++k) {
+      loop.push_back(pose(c * 10 + k, corners[c] + (corners[c + 1] - corners[c]) * k / 10.0));
+    }
+  }
+  loop.push_back(pose(40, corners[4]));
+  EXPECT_NEAR(pathLength(loop), 40.0, 1e-12);
+  Trajectory est = loop;
+  est.back().p_IB_I = Eigen::Vector3d(0.2, 0, 0);
+  EXPECT_NEAR(returnToStartCmPerM(est, pathLength(loop)), 0.5, 1e-12);
+  EXPECT_NEAR(finalDriftCmPerM(loop, alignOrigin(loop, est), 40.0), 0.5, 1e-12);
+}
+
+// Reference 0..40 m along x at 1 m per pose; estimate with a 25 % scale error (1.25 m per pose).
+class RpeScaleError : public ::testing::Test {
+ protected:
+  Trajectory ref = line(41, 1.0), est = line(41, 1.25);
+};
+
+TEST_F(RpeScaleError, ConsecutivePairsFromTheEstimate) {
+  // estimate distance reaches 10 m every 8 poses: pairs (8,16) (16,24) (24,32) (32,40); the reference
+  // covers 8 m of each, the estimate 10 m → 2.0 m per pair. The first 8 poses are not covered.
+  const RpeResult r = rpeTranslation(ref, est, RpeOptions{});
+  const IndexPairs want = {{8, 16}, {16, 24}, {24, 32}, {32, 40}};
+  EXPECT_EQ(r.pairs, want);
+  for (double e : r.errors) EXPECT_DOUBLE_EQ(e, 2.0);
+}
+
+TEST_F(RpeScaleError, ConsecutivePairsFromTheReference) {
+  RpeOptions o;
+  o.distances_from = RpeDistancesFrom::kReference;
+  const RpeResult r = rpeTranslation(ref, est, o);
+  const IndexPairs want = {{10, 20}, {20, 30}, {30, 40}};
+  EXPECT_EQ(r.pairs, want);
+  for (double e : r.errors) EXPECT_DOUBLE_EQ(e, 2.5);
+}
+
+TEST_F(RpeScaleError, AllPairsFromTheReference) {
+  // j = i + 10 for i = 0..30 (error 2.5); i = 31 reaches only 9 m, |9 − 10| = 1 ≤ tolerance 1 m,
+  // kept with error 9·0.25 = 2.25; i ≥ 32 is more than 1 m short. RMSE = √((31·6.25 + 2.25²)/32).
+  RpeOptions o;
+  o.pairing = RpePairing::kAllPairs;
+  o.distances_from = RpeDistancesFrom::kReference;
+  const RpeResult r = rpeTranslation(ref, est, o);
+  ASSERT_EQ(r.pairs.size(), 32u);
+  EXPECT_EQ(r.pairs[0], std::make_pair(size_t{0}, size_t{10}));
+  EXPECT_EQ(r.pairs[31], std::make_pair(size_t{31}, size_t{40}));
+  EXPECT_DOUBLE_EQ(r.errors[0], 2.5);
+  EXPECT_DOUBLE_EQ(r.errors[31], 2.25);
+  EXPECT_NEAR(computeStats(r.errors)->rmse, std::sqrt(198.8125 / 32), 1e-12);
+}
+
+TEST_F(RpeScaleError, AllPairsFromTheEstimate) {
+  // estimate distance 10 m = 8 poses: i = 0..32 (33 pairs), each 8 m of reference vs 10 m → 2.0;
+  // 7 poses = 8.75 m is 1.25 m short, outside the ±1 m tolerance
+  RpeOptions o;
+  o.pairing = RpePairing::kAllPairs;
+  const RpeResult r = rpeTranslation(ref, est, o);
+  ASSERT_EQ(r.pairs.size(), 33u);
+  for (size_t n = 0; n < r.pairs.size(); ++n) EXPECT_EQ(r.pairs[n].second, r.pairs[n].first + 8);
+  for (double e : r.errors) EXPECT_DOUBLE_EQ(e, 2.0);
+}
+
+TEST(Rpe, AllPairsMatchesBruteForceArgmin) {
+  // the binary search must pick what evo's argmin over every j > i picks, standing still included
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> step(0.0, 1.5);
+  Trajectory t;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 300; ++k) {
+    if (k % 17 != 0) p.x() += (k % 5 == 0) ? 0.0 : step(rng);  // some zero steps: plateaus
+    t.push_back(pose(k, p));
+  }
+  RpeOptions o;
+  o.pairing = RpePairing::kAllPairs;
+  std::vector<double> d(t.size(), 0.0);
+  for (size_t k = 1; k < t.size(); ++k) d[k] = d[k - 1] + (t[k].p_IB_I - t[k - 1].p_IB_I).norm();
+  IndexPairs want;
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    size_t best = i + 1;
+    for (size_t j = i + 2; j < t.size(); ++j) {
+      if (std::abs(d[j] - d[i] - 10.0) < std::abs(d[best] - d[i] - 10.0)) best = j;
+    }
+    if (std::abs(d[best] - d[i] - 10.0) <= 1.0) want.emplace_back(i, best);
+  }
+  EXPECT_GT(want.size(), 100u);
+  EXPECT_EQ(pairsByPathDistance(t, o), want);
+}
+
+TEST(Rpe, TooShortHasNoPairs) {
+  const Trajectory t = line(15);  // one boundary at 10 m: no consecutive pair
+  EXPECT_TRUE(pairsByPathDistance(t, RpeOptions{}).empty());
+  const ConfigurationMetrics m = evaluateConfiguration("x", t, t);
+  EXPECT_FALSE(m.rpe10_m.has_value());
+  EXPECT_FALSE(m.failed);
+}
+
+TEST(Association, NearestWithinToleranceAsEvo) {
+  // reference at 100 Hz; estimate at 10 Hz, offset by +3 ms, one pose 20 ms away from any stamp
+  Trajectory ref, est;
+  for (int k = 0; k < 100; ++k) ref.push_back(pose(k * 0.01, Eigen::Vector3d(k, 0, 0)));
+  for (int k = 0; k < 10; ++k) est.push_back(pose(k * 0.1 + 0.003, Eigen::Vector3d(10 * k, 0, 0)));
+  est.push_back(pose(1.01, Eigen::Vector3d(0, 0, 0)));  // 20 ms after the last reference stamp
+  const Association a = associate(ref, est);
+  ASSERT_EQ(a.estimate.size(), 10u);
+  for (size_t k = 0; k < 10; ++k) {
+    EXPECT_EQ(a.reference[k].t_ns, secondsToNs(k * 0.1));
+    EXPECT_EQ(a.estimate[k].t_ns, est[k].t_ns);
+  }
+  EXPECT_EQ(a.max_abs_difference_ns, 3'000'000);
+  AssociationOptions tight;
+  tight.max_difference_ns = 2'000'000;
+  EXPECT_TRUE(associate(ref, est, tight).estimate.empty());
+  tight.estimate_offset_ns = -3'000'000;  // undo the offset: exact matches again
+  EXPECT_EQ(associate(ref, est, tight).estimate.size(), 10u);
+  EXPECT_EQ(associate(ref, est, tight).max_abs_difference_ns, 0);
+}
+
+TEST(Association, ExactStampsInSimulation) {
+  const Trajectory t = line(50);
+  const Association a = associate(t, t, AssociationOptions{0, 0});
+  EXPECT_EQ(a.estimate.size(), 50u);
+  EXPECT_EQ(a.max_abs_difference_ns, 0);
+}
+
+TEST(Association, TieTakesTheEarlierStamp) {
+  Trajectory ref = {pose(0.0, {0, 0, 0}), pose(0.002, {1, 0, 0}), pose(0.004, {2, 0, 0})};
+  Trajectory est = {pose(0.001, {0, 0, 0})};  // 1 ms from both 0 and 2 ms
+  EXPECT_EQ(associate(ref, est).reference[0].t_ns, 0);
+}
+
+TEST(Failure, EstimatorFlagNanDivergenceAndShortCoverage) {
+  const Trajectory ref = line(101);
+  EXPECT_EQ(evaluateConfiguration("x", ref, ref, {}, true).failure_reason,
+            "the estimator reported itself diverged");
+
+  Trajectory nan_est = ref;
+  nan_est[50].p_IB_I.x() = std::nan("");
+  const ConfigurationMetrics n = evaluateConfiguration("x", ref, nan_est);
+  EXPECT_TRUE(n.failed);
+  EXPECT_NE(n.failure_reason.find("non-finite pose"), std::string::npos) << n.failure_reason;
+  EXPECT_NE(n.failure_reason.find("t=50.000 s"), std::string::npos) << n.failure_reason;
+  EXPECT_FALSE(n.ape_m);
+
+  // bound = max(10 m, 0.5·100 m) = 50 m: 49 m off is drift, 51 m off is divergence
+  Trajectory off = ref;
+  off.back().p_IB_I.y() = 49.0;
+  EXPECT_FALSE(evaluateConfiguration("x", ref, off).failed);
+  off.back().p_IB_I.y() = 51.0;
+  const ConfigurationMetrics d = evaluateConfiguration("x", ref, off);
+  EXPECT_TRUE(d.failed);
+  EXPECT_NE(d.failure_reason.find("position error 51.0 m > bound 50.0 m"), std::string::npos)
+      << d.failure_reason;
+  EXPECT_TRUE(d.ape_m);  // kept for diagnosis
+
+  // 10 Hz at 10 m/s; a 6 m jump in 0.1 s is 61 m/s > 50 m/s while the error (6 m) is in bounds
+  Trajectory ref10, fast;
+  for (int k = 0; k <= 100; ++k) ref10.push_back(pose(0.1 * k, Eigen::Vector3d(k, 0, 0)));
+  fast = ref10;
+  for (size_t k = 60; k < fast.size(); ++k) fast[k].p_IB_I.z() = 6.0;
+  const ConfigurationMetrics f = evaluateConfiguration("x", ref10, fast);
+  EXPECT_NE(f.failure_reason.find("speed 60.8 m/s > bound 50.0 m/s at t=6.000 s"),
+            std::string::npos)
+      << f.failure_reason;
+
+  const Trajectory early(ref.begin(), ref.begin() + 80);  // stops at 79 s of 100 s
+  EXPECT_NE(evaluateConfiguration("x", ref, early).failure_reason.find("covers only"),
+            std::string::npos);
+
+  Trajectory late = ref;  // no stamp within 10 ms
+  for (auto& p : late) p.t_ns += 500'000'000;
+  EXPECT_NE(evaluateConfiguration("x", ref, late).failure_reason.find("no estimated pose within"),
+            std::string::npos);
+  EXPECT_EQ(evaluateConfiguration("x", ref, {}).failure_reason, "no estimated pose");
+  EXPECT_THROW(evaluateConfiguration("x", {}, ref), std::invalid_argument);
+}
