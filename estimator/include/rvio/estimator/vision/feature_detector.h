@@ -1,0 +1,54 @@
+// FAST detection on pyramid levels with a patch score and ROVIO's bucketing.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <vector>
+
+#include "rvio/estimator/vision/image_pyramid.h"
+#include "rvio/estimator/vision/patch.h"
+
+namespace rvio::estimator::vision {
+
+struct DetectorOptions {
+  int min_level = 1;  ///< FAST runs on levels min_level..max_level
+  int max_level = 2;
+  int fast_threshold = 5;   ///< cv::FAST intensity threshold, non-max suppression on
+  int patch_max_level = 2;  ///< candidates get patches on levels 0..patch_max_level
+  int score_min_level = 1;  ///< score = trace of the structure tensor over these levels
+  int score_max_level = 2;
+  double min_score = 5.0;  ///< candidates below are dropped
+  double valid_radius_px = std::numeric_limits<double>::infinity();  ///< from the image centre
+  int num_buckets = 100;
+  double bucket_radius_px = 100.0;  ///< existing/added features demote candidates within this
+};
+
+struct FeatureCandidate {
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  ///< level 0
+  int level = 0;                                    ///< level FAST found it on
+  double score = 0.0;
+  MultilevelPatch patch;  ///< levels 0..patch_max_level, all valid
+};
+
+/// Every FAST corner on the detection levels whose patch is valid on levels 0..patch_max_level,
+/// inside valid_radius_px, with score >= min_score; level-0 pixels. Empty for an empty pyramid.
+std::vector<FeatureCandidate> detectCandidates(const ImagePyramid& pyramid,
+                                               const DetectorOptions& options = {});
+
+/// ROVIO's bucketing. Relative score r = score / max score gives bucket ceil((B-1) r^0.25)
+/// (B = num_buckets). Each existing or already selected feature at distance d < t
+/// (t = bucket_radius_px) demotes a candidate by floor((t^2 - d^2) / t^2 B) buckets (not below 0).
+/// Repeatedly picks the candidate in the highest bucket (ties: higher score, then lower index),
+/// never from bucket 0, until max_new are picked. Returns indices into `candidates`.
+std::vector<int> selectByBucketing(const std::vector<FeatureCandidate>& candidates,
+                                   const std::vector<Eigen::Vector2d>& existing_pixels,
+                                   int max_new,
+                                   const DetectorOptions& options = {});
+
+/// detectCandidates + selectByBucketing: up to max_new new features, best first.
+std::vector<FeatureCandidate> detectFeatures(const ImagePyramid& pyramid,
+                                             const std::vector<Eigen::Vector2d>& existing_pixels,
+                                             int max_new,
+                                             const DetectorOptions& options = {});
+
+}  // namespace rvio::estimator::vision

@@ -1,0 +1,185 @@
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "rvio/estimator/vision/feature_detector.h"
+#include "rvio/estimator/vision/patch_alignment.h"
+#include "rvio/estimator/vision/photometric.h"
+#include "vision_test_images.h"
+
+using namespace rvio::estimator::vision;
+
+namespace {
+
+const Eigen::Matrix2d kIdentity = Eigen::Matrix2d::Identity();
+
+struct Scene {
+  ImagePyramid ref, cur;
+  std::vector<FeatureCandidate> features;
+};
+
+// A reference image and the same texture shifted by `shift` (and re-lit), with 20 features.
+Scene makeScene(const Eigen::Vector2d& shift,
+                double gain = 1.0,
+                double offset = 0.0,
+                bool smooth = false) {
+  const rvio::test::BlobTexture tex = smooth
+                                          ? rvio::test::BlobTexture(42, 360, 280, 300, 6, 15, 0.3)
+                                          : rvio::test::BlobTexture(42, 360, 280);
+  Scene s;
+  s.ref.build(tex.render(), 4);
+  s.cur.build(tex.render(shift, gain, offset), 4);
+  DetectorOptions opt;
+  opt.bucket_radius_px = 40.0;  // a small image: pack the features closer than the default
+  s.features = detectFeatures(s.ref, {}, 20, opt);
+  return s;
+}
+
+}  // namespace
+
+// ROVIO's levels 1-2 on a texture quantised to 8 bits: RMS error below 0.05 px, none above 0.1.
+void expectRecovered(const Eigen::Vector2d& shift) {
+  const Scene s = makeScene(shift);
+  ASSERT_GE(s.features.size(), 15u);
+  double sq = 0.0;
+  for (const FeatureCandidate& f : s.features) {
+    const AlignmentResult r = alignPatch(s.cur, f.patch, f.pixel, kIdentity);
+    ASSERT_TRUE(r.converged) << f.pixel.transpose();
+    const double err = (r.pixel - (f.pixel + shift)).norm();
+    EXPECT_LT(err, 0.1) << f.pixel.transpose();
+    EXPECT_LT(r.reduction.rms_error, 3.0);
+    sq += err * err;
+  }
+  EXPECT_LT(std::sqrt(sq / s.features.size()), 0.05);
+}
+
+TEST(VisionAlignment, RecoversSubPixelShift) { expectRecovered({0.37, -0.61}); }
+
+TEST(VisionAlignment, RecoversShiftOfSeveralPixelsCoarseToFine) { expectRecovered({2.6, -1.9}); }
+
+// Gain and offset change the intensities, not where the patch is.
+TEST(VisionAlignment, BrightnessChangeDoesNotMoveTheEstimate) {
+  const Eigen::Vector2d shift(-0.42, 0.28);
+  const Scene plain = makeScene(shift);
+  const Scene lit = makeScene(shift, 0.7, 25.0);
+  ASSERT_EQ(plain.features.size(), lit.features.size());
+  for (size_t i = 0; i < plain.features.size(); ++i) {
+    const FeatureCandidate& f = plain.features[i];
+    const AlignmentResult a = alignPatch(plain.cur, f.patch, f.pixel, kIdentity);
+    const AlignmentResult b = alignPatch(lit.cur, f.patch, f.pixel, kIdentity);
+    ASSERT_TRUE(a.converged && b.converged);
+    EXPECT_LT((b.pixel - (f.pixel + shift)).norm(), 0.1);
+    EXPECT_LT((b.pixel - a.pixel).norm(), 0.05);
+    EXPECT_NEAR(b.reduction.gain, 0.7, 0.03);
+  }
+}
+
+// b_red(c + delta) ~= b_red(c) - A_red delta: central differences of b_red w.r.t. the level-0
+// pixel must equal -A_red. Huber off: its weights would switch between the evaluations. A smooth,
+// low-contrast texture, because A_red comes from central differences of the reference, which
+// misjudge the slope of sharp texture (by up to ~15% for the default test texture).
+TEST(VisionPhotometric, NumericDerivativeOfBRedIsMinusARed) {
+  const Eigen::Vector2d shift(0.3, 0.2);
+  const Scene s = makeScene(shift, 0.8, 10.0, true);
+  PhotometricOptions opt;
+  opt.use_huber = false;
+  const double h = 0.05;
+  int checked = 0;
+  for (const FeatureCandidate& f : s.features) {
+    const Eigen::Vector2d c = f.pixel + shift + Eigen::Vector2d(0.15, -0.1);
+    const PhotometricReduction r0 = reducePhotometric(s.cur, f.patch, c, kIdentity, opt);
+    ASSERT_TRUE(r0.valid);
+    Eigen::Matrix2d numeric;
+    for (int d = 0; d < 2; ++d) {
+      const Eigen::Vector2d step = h * Eigen::Vector2d::Unit(d);
+      const PhotometricReduction rp = reducePhotometric(s.cur, f.patch, c + step, kIdentity, opt);
+      const PhotometricReduction rm = reducePhotometric(s.cur, f.patch, c - step, kIdentity, opt);
+      numeric.col(d) = (rp.b_red - rm.b_red) / (2 * h);
+    }
+    const double rel = (numeric + r0.A_red).norm() / r0.A_red.norm();
+    EXPECT_LT(rel, 0.08) << "at " << c.transpose() << "\nnumeric\n"
+                         << numeric << "\nA_red\n"
+                         << r0.A_red;
+    ++checked;
+  }
+  EXPECT_GE(checked, 15);
+}
+
+// The first Gauss-Newton step A_red^-1 b_red points at the true match.
+TEST(VisionPhotometric, ReducedSystemPredictsTheCorrection) {
+  const Eigen::Vector2d shift(0.25, -0.3);
+  const Scene s = makeScene(shift);
+  for (const FeatureCandidate& f : s.features) {
+    const PhotometricReduction r = reducePhotometric(s.cur, f.patch, f.pixel, kIdentity);
+    ASSERT_TRUE(r.valid);
+    EXPECT_TRUE(r.A_red(1, 0) == 0.0 && r.A_red(0, 0) > 0 && r.A_red(1, 1) > 0);
+    const Eigen::Vector2d delta = r.A_red.triangularView<Eigen::Upper>().solve(r.b_red);
+    EXPECT_LT((delta - shift).norm(), 0.25 * shift.norm()) << delta.transpose();
+  }
+}
+
+// A warp that scales the reference by 1.2 is undone by passing that warp.
+TEST(VisionPhotometric, WarpedAlignment) {
+  const rvio::test::BlobTexture tex(7, 360, 280);
+  ImagePyramid ref, cur;
+  ref.build(tex.render(), 4);
+  // zoom the texture by 1.2 about (180, 140): render with blobs moved, sizes unchanged is not a
+  // zoom, so use cv::warpAffine of the rendered image instead
+  cv::Mat zoomed;
+  cv::Mat m = (cv::Mat_<double>(2, 3) << 1.2, 0, 180 - 1.2 * 180, 0, 1.2, 140 - 1.2 * 140);
+  cv::warpAffine(tex.render(), zoomed, m, cv::Size(360, 280), cv::INTER_CUBIC);
+  cur.build(zoomed, 4);
+  DetectorOptions opt;
+  opt.bucket_radius_px = 30.0;
+  const std::vector<FeatureCandidate> feats = detectFeatures(ref, {}, 30, opt);
+  const Eigen::Matrix2d warp = 1.2 * kIdentity;
+  int ok = 0, total = 0;
+  for (const FeatureCandidate& f : feats) {
+    const Eigen::Vector2d truth =
+        Eigen::Vector2d(180, 140) + 1.2 * (f.pixel - Eigen::Vector2d(180, 140));
+    if ((truth - Eigen::Vector2d(180, 140)).norm() > 100) continue;
+    ++total;
+    const AlignmentResult r = alignPatch(cur, f.patch, truth + Eigen::Vector2d(0.6, -0.4), warp);
+    if (r.converged && (r.pixel - truth).norm() < 0.15) ++ok;
+  }
+  ASSERT_GE(total, 5);
+  EXPECT_GE(ok, total - 1);
+}
+
+TEST(VisionPhotometric, PatchErrorIgnoresOffsetAndSeesMisalignment) {
+  const Scene s = makeScene(Eigen::Vector2d::Zero(), 1.0, 20.0);
+  for (const FeatureCandidate& f : s.features) {
+    const auto at_match = patchError(s.cur, f.patch, f.pixel, kIdentity, 1, 2);
+    const auto off = patchError(s.cur, f.patch, f.pixel + Eigen::Vector2d(6, 0), kIdentity, 1, 2);
+    ASSERT_TRUE(at_match && off);
+    EXPECT_LT(*at_match, 1.5);
+    EXPECT_GT(*off, 3.0 * *at_match + 2.0);
+  }
+}
+
+// A textured match is discriminative; on vertical stripes of period 8 px the probes one period
+// away along x and the probes along y look exactly like the match.
+TEST(VisionPhotometric, DiscriminativenessRejectsRepetitiveTexture) {
+  const Scene s = makeScene(Eigen::Vector2d::Zero());
+  const std::vector<Eigen::Vector2d> d = {{5, 0}, {-5, 0}, {0, 5}, {0, -5}};
+  for (const FeatureCandidate& f : s.features) {
+    std::vector<Eigen::Vector2d> probes;
+    for (const auto& o : d) probes.push_back(f.pixel + o);
+    EXPECT_TRUE(isDiscriminative(s.cur, f.patch, f.pixel, kIdentity, probes, 1, 2));
+  }
+  cv::Mat stripes(200, 200, CV_8UC1);
+  for (int y = 0; y < 200; ++y) {
+    for (int x = 0; x < 200; ++x) {
+      stripes.at<uchar>(y, x) = static_cast<uchar>(128 + 80 * std::sin(2 * M_PI * x / 16.0));
+    }
+  }
+  ImagePyramid pyr;
+  pyr.build(stripes, 4);
+  const Eigen::Vector2d c(100, 100);
+  const MultilevelPatch p = MultilevelPatch::extract(pyr, c, 2);
+  const std::vector<Eigen::Vector2d> probes = {c + Eigen::Vector2d(16, 0),
+                                               c - Eigen::Vector2d(16, 0),
+                                               c + Eigen::Vector2d(0, 5),
+                                               c - Eigen::Vector2d(0, 5)};
+  EXPECT_FALSE(isDiscriminative(pyr, p, c, kIdentity, probes, 1, 2));
+}

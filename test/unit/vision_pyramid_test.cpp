@@ -1,0 +1,108 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "rvio/estimator/vision/image_pyramid.h"
+#include "rvio/estimator/vision/patch.h"
+
+using rvio::estimator::vision::ImagePyramid;
+using rvio::estimator::vision::MultilevelPatch;
+
+namespace {
+
+// A bright Gaussian blob at a sub-pixel position on a dark background.
+cv::Mat blobImage(double x0, double y0, double sigma) {
+  cv::Mat img(256, 320, CV_8UC1);
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) {
+      const double r2 = (x - x0) * (x - x0) + (y - y0) * (y - y0);
+      img.at<uchar>(y, x) =
+          static_cast<uchar>(std::lround(20.0 + 220.0 * std::exp(-0.5 * r2 / (sigma * sigma))));
+    }
+  }
+  return img;
+}
+
+// Intensity-weighted centroid of (I - background) over the whole image.
+Eigen::Vector2d centroid(const cv::Mat& img) {
+  double sw = 0.0, sx = 0.0, sy = 0.0;
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) {
+      const double w = std::max(0.0, img.at<uchar>(y, x) - 20.0);
+      sw += w;
+      sx += w * x;
+      sy += w * y;
+    }
+  }
+  return Eigen::Vector2d(sx / sw, sy / sw);
+}
+
+}  // namespace
+
+TEST(VisionPyramid, LevelSizesFollowPyrDown) {
+  ImagePyramid pyr;
+  pyr.build(cv::Mat(540, 720, CV_8UC1, cv::Scalar(7)), 4);
+  ASSERT_EQ(pyr.numLevels(), 4);
+  EXPECT_EQ(pyr.level(1).cols, 360);
+  EXPECT_EQ(pyr.level(2).rows, 135);
+  EXPECT_EQ(pyr.level(3).cols, 90);
+  EXPECT_EQ(pyr.level(3).rows, 68);
+}
+
+// The blob's centroid found on level l and mapped back must land on the level-0 centroid; a
+// mapping with the box-filter offset (2^l - 1) / 2 would be 0.5 px off on level 1.
+TEST(VisionPyramid, CoordinateMappingLocatesTheSameBlobOnEveryLevel) {
+  const Eigen::Vector2d truth(151.3, 97.8);
+  ImagePyramid pyr;
+  pyr.build(blobImage(truth.x(), truth.y(), 6.0), 4);
+  const Eigen::Vector2d c0 = centroid(pyr.level(0));
+  EXPECT_LT((c0 - truth).norm(), 0.02);
+  for (int l = 1; l < 4; ++l) {
+    const Eigen::Vector2d mapped = pyr.toLevel0(centroid(pyr.level(l)), l);
+    EXPECT_LT((mapped - c0).norm(), 0.05 * (1 << l)) << "level " << l;
+    EXPECT_LT((pyr.toLevel(mapped, l) - centroid(pyr.level(l))).norm(), 1e-12);
+  }
+}
+
+TEST(VisionPyramid, RejectsBadInput) {
+  ImagePyramid pyr;
+  EXPECT_THROW(pyr.build(cv::Mat(), 4), std::invalid_argument);
+  EXPECT_THROW(pyr.build(cv::Mat(10, 10, CV_32F, cv::Scalar(0)), 4), std::invalid_argument);
+  EXPECT_THROW(pyr.build(cv::Mat(10, 10, CV_8UC3, cv::Scalar(0)), 4), std::invalid_argument);
+  EXPECT_THROW(pyr.build(cv::Mat(10, 10, CV_8UC1, cv::Scalar(0)), 0), std::invalid_argument);
+  EXPECT_THROW(pyr.build(cv::Mat(10, 10, CV_8UC1, cv::Scalar(0)), 7), std::invalid_argument);
+  EXPECT_TRUE(pyr.empty());
+}
+
+// Gradients of a linear ramp I = 2x + 3y are exact under bilinear sampling and central
+// differences; the trace score weights level l by 0.25^l, so it is level-independent here.
+TEST(VisionPatch, RampGradientsAndScore) {
+  cv::Mat img(200, 200, CV_8UC1);
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) img.at<uchar>(y, x) = static_cast<uchar>((x + y) / 2);
+  }
+  ImagePyramid pyr;
+  pyr.build(img, 3);
+  const MultilevelPatch p = MultilevelPatch::extract(pyr, Eigen::Vector2d(100.2, 99.7), 2);
+  ASSERT_TRUE(p.isValidRange(0, 2));
+  for (int l = 0; l < 3; ++l) {
+    // slope 0.5 per level-0 pixel, 0.5 * 2^l per level-l pixel (up to the uint8 rounding)
+    EXPECT_NEAR(p.level(l).dx[14], 0.5 * (1 << l), 0.5) << "level " << l;
+    EXPECT_NEAR(p.level(l).dy[14], 0.5 * (1 << l), 0.5) << "level " << l;
+  }
+  EXPECT_NEAR(p.score(1, 2), 0.5, 0.1);
+  EXPECT_NEAR(p.shiTomasiScore(1, 2), 0.0, 0.05);  // a ramp has one direction only
+}
+
+TEST(VisionPatch, InvalidNearTheBorderAndForNonFinitePixels) {
+  ImagePyramid pyr;
+  pyr.build(cv::Mat(100, 100, CV_8UC1, cv::Scalar(50)), 3);
+  EXPECT_TRUE(MultilevelPatch::extract(pyr, Eigen::Vector2d(50, 50), 2).isValidRange(0, 2));
+  const MultilevelPatch edge = MultilevelPatch::extract(pyr, Eigen::Vector2d(6, 50), 2);
+  EXPECT_TRUE(edge.isValid(0));   // 8x8 fits at level 0
+  EXPECT_FALSE(edge.isValid(2));  // not at level 2 (16 level-0 px half-width)
+  EXPECT_FALSE(MultilevelPatch::extract(pyr, Eigen::Vector2d(NAN, 50), 2).isValid(0));
+  EXPECT_FALSE(MultilevelPatch::extract(pyr, Eigen::Vector2d(-1e9, 50), 2).isValid(0));
+  EXPECT_DOUBLE_EQ(MultilevelPatch::extract(pyr, Eigen::Vector2d(50, 50), 2).score(0, 2), 0.0);
+}
