@@ -27,7 +27,8 @@ size_t nearest(const std::vector<TimeNs>& stamps, TimeNs t) {
 
 }  // namespace
 
-Association associate(const Trajectory& reference, const Trajectory& estimate,
+Association associate(const Trajectory& reference,
+                      const Trajectory& estimate,
                       const AssociationOptions& options) {
   requireIncreasing(reference, "reference");
   requireIncreasing(estimate, "estimate");

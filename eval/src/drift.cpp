@@ -17,7 +17,8 @@ double pathLength(const Trajectory& trajectory) {
   return length;
 }
 
-double finalDriftCmPerM(const Trajectory& reference, const Trajectory& aligned_estimate,
+double finalDriftCmPerM(const Trajectory& reference,
+                        const Trajectory& aligned_estimate,
                         double path_length_m) {
   requirePositiveLength(path_length_m);
   if (reference.empty() || reference.size() != aligned_estimate.size()) {

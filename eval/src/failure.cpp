@@ -13,45 +13,49 @@ std::string format(const char* fmt, double a, double b, double c) {
   return buf;
 }
 
-bool finite(const StampedPose& p) {
-  return p.p_IB_I.allFinite() && p.q_IB.coeffs().allFinite();
-}
+bool finite(const StampedPose& p) { return p.p_IB_I.allFinite() && p.q_IB.coeffs().allFinite(); }
 
 }  // namespace
 
 std::optional<std::string> findNonFinitePose(const Trajectory& trajectory) {
   for (const StampedPose& p : trajectory) {
-    if (!finite(p)) return format(
-"non-finite pose (NaN or inf) at t=%.3f s", nsToSeconds(p.t_ns), 0, 0);
+    if (!finite(p))
+      return format("non-finite pose (NaN or inf) at t=%.3f s", nsToSeconds(p.t_ns), 0, 0);
   }
   return std::nullopt;
 }
 
 std::optional<std::string> divergenceReason(const Trajectory& reference,
                                             const Trajectory& aligned_estimate,
-                                            double reference_span_s, double path_length_m,
+                                            double reference_span_s,
+                                            double path_length_m,
                                             const DivergenceBounds& bounds) {
   if (aligned_estimate.empty()) return std::string("no estimated pose");
-  const double span_s =
-      nsToSeconds(aligned_estimate.back().t_ns - aligned_estimate.front().t_ns);
+  const double span_s = nsToSeconds(aligned_estimate.back().t_ns - aligned_estimate.front().t_ns);
   if (reference_span_s > 0.0 && span_s < bounds.min_time_coverage * reference_span_s) {
-    return format("estimate covers only %.1f s of the %.1f s of ground truth (< %.0f%%)", span_s,
-                  reference_span_s, 100.0 * bounds.min_time_coverage);
+    return format("estimate covers only %.1f s of the %.1f s of ground truth (< %.0f%%)",
+                  span_s,
+                  reference_span_s,
+                  100.0 * bounds.min_time_coverage);
   }
   const double error_bound =
       std::max(bounds.min_divergence_error_m, bounds.divergence_fraction_of_path * path_length_m);
   for (size_t i = 0; i < aligned_estimate.size(); ++i) {
     const double e = (aligned_estimate[i].p_IB_I - reference[i].p_IB_I).norm();
     if (e > error_bound) {
-      return format("diverged: position error %.1f m > bound %.1f m at t=%.3f s", e, error_bound,
+      return format("diverged: position error %.1f m > bound %.1f m at t=%.3f s",
+                    e,
+                    error_bound,
                     nsToSeconds(aligned_estimate[i].t_ns));
     }
     if (i == 0 || aligned_estimate[i].t_ns <= aligned_estimate[i - 1].t_ns) continue;
     const double dt = nsToSeconds(aligned_estimate[i].t_ns - aligned_estimate[i - 1].t_ns);
     const double speed = (aligned_estimate[i].p_IB_I - aligned_estimate[i - 1].p_IB_I).norm() / dt;
     if (speed > bounds.max_speed_mps) {
-      return format("diverged: speed %.1f m/s > bound %.1f m/s at t=%.3f s", speed,
-                    bounds.max_speed_mps, nsToSeconds(aligned_estimate[i].t_ns));
+      return format("diverged: speed %.1f m/s > bound %.1f m/s at t=%.3f s",
+                    speed,
+                    bounds.max_speed_mps,
+                    nsToSeconds(aligned_estimate[i].t_ns));
     }
   }
   return std::nullopt;

@@ -17,7 +17,8 @@ bool pythonHasModule(const std::string& python, const std::string& module) {
   }
 }
 
-ProcessResult runPlotScript(const std::string& script, const std::string& run_dir,
+ProcessResult runPlotScript(const std::string& script,
+                            const std::string& run_dir,
                             const std::string& python) {
   return runProcess({python, script, run_dir});
 }

@@ -20,7 +20,8 @@ namespace {
 const char* kFailed = "×";
 const char* kNotComputable = "−";
 
-using MetricOf = std::function<std::optional<double>(const RunMetrics&, const ConfigurationMetrics&)>;
+using MetricOf =
+    std::function<std::optional<double>(const RunMetrics&, const ConfigurationMetrics&)>;
 
 struct Group {
   std::string title;  // e.g. "APE" (column titles: "APE RIO", ...)
@@ -74,7 +75,8 @@ std::vector<Group> mainGroups() {
   return {
       {"APE", "m", [](const RunMetrics&, const ConfigurationMetrics& c) { return c.ape_m; }},
       {"RPE", "m", [](const RunMetrics&, const ConfigurationMetrics& c) { return c.rpe10_m; }},
-      {"Drift", "cm/m",
+      {"Drift",
+       "cm/m",
        [](const RunMetrics& r, const ConfigurationMetrics& c) {
          return r.drift_variant == "return_to_start" ? c.return_to_start_cm_per_m
                                                      : c.drift_cm_per_m;
@@ -83,8 +85,9 @@ std::vector<Group> mainGroups() {
 }
 
 Group allPairsGroup() {
-  return {"RPE all-pairs", "m",
-          [](const RunMetrics&, const ConfigurationMetrics& c) { return c.rpe10_all_pairs_m; }};
+  return {"RPE all-pairs", "m", [](const RunMetrics&, const ConfigurationMetrics& c) {
+            return c.rpe10_all_pairs_m;
+          }};
 }
 
 std::string sequenceName(const RunMetrics& run) {
@@ -111,7 +114,9 @@ std::string markdownRule(size_t left, size_t numeric) {
   return row + "\n";
 }
 
-void appendGroup(std::vector<std::string>& md, std::vector<std::string>& csv, const RunMetrics& run,
+void appendGroup(std::vector<std::string>& md,
+                 std::vector<std::string>& csv,
+                 const RunMetrics& run,
                  const Group& g) {
   const Cells c = groupCells(run, g);
   for (size_t i = 0; i < c.text.size(); ++i) {
@@ -120,7 +125,8 @@ void appendGroup(std::vector<std::string>& md, std::vector<std::string>& csv, co
   }
 }
 
-void appendGroupTitles(std::vector<std::string>& md, std::vector<std::string>& csv,
+void appendGroupTitles(std::vector<std::string>& md,
+                       std::vector<std::string>& csv,
                        const Group& g) {
   for (const auto& [key, title] : paperConfigurations()) {
     md.push_back(g.title + " " + title);
@@ -146,7 +152,8 @@ ResultsTable formatResultsTable(const std::vector<RunMetrics>& runs) {
   csv_head.push_back("Real-time factor");
 
   md << "# Results\n\n"
-     << "APE [m] after alignment by the first pose · RPE [m] over 10 m, consecutive segments, pairs "
+     << "APE [m] after alignment by the first pose · RPE [m] over 10 m, consecutive segments, "
+        "pairs "
         "from the estimate (evo's default), RMSE · final position relative drift [cm/m] of the "
         "ground-truth path length. Best per row in bold; × the configuration failed; − cannot be "
         "computed. † drift is the return-to-start variant ‖p_N − p₀‖ / L (the paper's fog "
@@ -184,7 +191,9 @@ ResultsTable formatResultsTable(const std::vector<RunMetrics>& runs) {
      << markdownRow({"Sequence", "Length [m]", "Duration [s]", "Real-time factor"})
      << markdownRule(1, 3);
   for (const RunMetrics& run : runs) {
-    md << markdownRow({run.scenario, orDash(run.length_m, 1), orDash(run.duration_s, 1),
+    md << markdownRow({run.scenario,
+                       orDash(run.length_m, 1),
+                       orDash(run.duration_s, 1),
                        orDash(run.real_time_factor, 2)});
   }
   std::ostringstream failures;
@@ -206,8 +215,7 @@ std::vector<RunMetrics> readRuns(const std::vector<std::string>& run_dirs_or_fil
     if (!std::filesystem::exists(p)) {
       throw std::runtime_error(entry + ": no such run folder or metrics.json file");
     }
-    const std::filesystem::path file =
-        std::filesystem::is_directory(p) ? p / "metrics.json" : p;
+    const std::filesystem::path file = std::filesystem::is_directory(p) ? p / "metrics.json" : p;
     if (!std::filesystem::exists(file)) {
       throw std::runtime_error(file.string() + ": not found (is " + entry + " a run folder?)");
     }

@@ -24,15 +24,17 @@ IndexPairs pairsByPathDistance(const Trajectory& poses, const RpeOptions& option
     const auto gap = [&](size_t i, size_t j) { return std::abs(d[j] - d[i] - delta); };
     for (size_t i = 0; i + 1 < poses.size(); ++i) {
       const auto first_at_least = std::partition_point(
-          d.begin() + static_cast<std::ptrdiff_t>(i) + 1, d.end(),
-          [&](double dj) { return dj - d[i] < delta; });
+          d.begin() + static_cast<std::ptrdiff_t>(i) + 1, d.end(), [&](double dj) {
+            return dj - d[i] < delta;
+          });
       const size_t above = static_cast<size_t>(first_at_least - d.begin());
       std::optional<size_t> best;
       if (above > i + 1) {
         // first index whose distance equals that of the last index below D
         const double below_d = d[above - 1];
         const auto plateau = std::lower_bound(d.begin() + static_cast<std::ptrdiff_t>(i) + 1,
-                                              d.begin() + static_cast<std::ptrdiff_t>(above), below_d);
+                                              d.begin() + static_cast<std::ptrdiff_t>(above),
+                                              below_d);
         best = static_cast<size_t>(plateau - d.begin());
       }
       if (above < d.size() && (!best || gap(i, above) < gap(i, *best))) best = above;
@@ -53,7 +55,8 @@ IndexPairs pairsByPathDistance(const Trajectory& poses, const RpeOptions& option
   return pairs;
 }
 
-RpeResult rpeTranslation(const Trajectory& reference, const Trajectory& estimate,
+RpeResult rpeTranslation(const Trajectory& reference,
+                         const Trajectory& estimate,
                          const RpeOptions& options) {
   if (reference.size() != estimate.size()) {
     throw std::invalid_argument("rpeTranslation: needs associated trajectories of equal size");

@@ -39,7 +39,8 @@ std::optional<double> rmseOf(const std::optional<ErrorStats>& s) {
 
 }  // namespace
 
-ConfigurationMetrics evaluateConfiguration(const std::string& name, const Trajectory& reference,
+ConfigurationMetrics evaluateConfiguration(const std::string& name,
+                                           const Trajectory& reference,
                                            const Trajectory& estimate,
                                            const EvaluationOptions& options,
                                            bool estimator_reported_divergence) {

@@ -19,9 +19,18 @@ void writeTum(const std::string& path, const Trajectory& trajectory) {
     // seconds from integer nanoseconds without going through a double for the integer part
     const long long sec = static_cast<long long>(s.t_ns / kNsPerSecond);
     const long long ns = static_cast<long long>(s.t_ns % kNsPerSecond);
-    std::fprintf(f, "%s%lld.%09lld %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n",
-                 (s.t_ns < 0 && sec == 0) ? "-" : "", sec, ns < 0 ? -ns : ns, s.p_IB_I.x(),
-                 s.p_IB_I.y(), s.p_IB_I.z(), q.x(), q.y(), q.z(), q.w());
+    std::fprintf(f,
+                 "%s%lld.%09lld %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n",
+                 (s.t_ns < 0 && sec == 0) ? "-" : "",
+                 sec,
+                 ns < 0 ? -ns : ns,
+                 s.p_IB_I.x(),
+                 s.p_IB_I.y(),
+                 s.p_IB_I.z(),
+                 q.x(),
+                 q.y(),
+                 q.z(),
+                 q.w());
   }
   if (std::fclose(f) != 0) throw std::runtime_error(path + ": write failed");
 }

@@ -101,8 +101,13 @@ TEST(RunMetricsJson, RoundTripThroughAFile) {
   const Json j = toJson(m);
   const Json& c = *j.find("configurations")->find("vio");
   EXPECT_EQ(c.find("status")->asString(), "failed");
-  for (const char* key : {"ape_m", "rpe10_m", "rpe10_all_pairs_m", "drift_cm_per_m",
-                          "return_to_start_cm_per_m", "ms_per_image", "ms_per_radar_scan"}) {
+  for (const char* key : {"ape_m",
+                          "rpe10_m",
+                          "rpe10_all_pairs_m",
+                          "drift_cm_per_m",
+                          "return_to_start_cm_per_m",
+                          "ms_per_image",
+                          "ms_per_radar_scan"}) {
     EXPECT_TRUE(c.find(key)) << key;
   }
   for (const char* key : {"length_m", "duration_s", "real_time_factor"}) {

@@ -84,7 +84,8 @@ TEST(Ape, WholeTrajectoryRotatedIsRemoved) {
   const Trajectory ref = line(10);
   Trajectory est;
   const Eigen::Quaterniond r = yaw(M_PI / 2);
-  for (const auto& p : ref) est.push_back(pose(nsToSeconds(p.t_ns), r * p.p_IB_I + Eigen::Vector3d(1, 1, 0), r * p.q_IB));
+  for (const auto& p : ref)
+    est.push_back(pose(nsToSeconds(p.t_ns), r * p.p_IB_I + Eigen::Vector3d(1, 1, 0), r * p.q_IB));
   for (double e : apeOf(ref, est)) EXPECT_NEAR(e, 0.0, 1e-12);
 }
 
@@ -158,8 +159,9 @@ class RpeScaleError : public ::testing::Test {
 };
 
 TEST_F(RpeScaleError, ConsecutivePairsFromTheEstimate) {
-  // estimate distance reaches 10 m every 8 poses: pairs (8,16) (16,24) (24,32) (32,40); the reference
-  // covers 8 m of each, the estimate 10 m → 2.0 m per pair. The first 8 poses are not covered.
+  // estimate distance reaches 10 m every 8 poses: pairs (8,16) (16,24) (24,32) (32,40); the
+  // reference covers 8 m of each, the estimate 10 m → 2.0 m per pair. The first 8 poses are not
+  // covered.
   const RpeResult r = rpeTranslation(ref, est, RpeOptions{});
   const IndexPairs want = {{8, 16}, {16, 24}, {24, 32}, {32, 40}};
   EXPECT_EQ(r.pairs, want);

@@ -1,3 +1,5 @@
+#include "rvio/eval/results_table.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -5,13 +7,15 @@
 #include <sstream>
 
 #include "rvio/eval/process.h"
-#include "rvio/eval/results_table.h"
 
 using namespace rvio::eval;
 
 namespace {
 
-ConfigurationMetrics ok(const std::string& name, double ape, double rpe, double drift,
+ConfigurationMetrics ok(const std::string& name,
+                        double ape,
+                        double rpe,
+                        double drift,
                         std::optional<double> all_pairs = std::nullopt) {
   ConfigurationMetrics c;
   c.name = name;
@@ -41,19 +45,27 @@ RunMetrics run(const std::string& scenario, double length, std::vector<Configura
 }
 
 std::vector<RunMetrics> fixtureRuns() {
-  RunMetrics fog = run("indoor_fog1", 65.4,
-                       {ok("rio", 0.5, 0.05, 0.2), failed("vio", "no estimated pose"),
-                        ok("radvio", 0.6, 0.04, 0.3), failed("rrxio", "diverged")});
+  RunMetrics fog = run("indoor_fog1",
+                       65.4,
+                       {ok("rio", 0.5, 0.05, 0.2),
+                        failed("vio", "no estimated pose"),
+                        ok("radvio", 0.6, 0.04, 0.3),
+                        failed("rrxio", "diverged")});
   fog.drift_variant = "return_to_start";
   ConfigurationMetrics no_rpe = ok("vio", 3.931, 0.3401, 0.242);
   no_rpe.rpe10_m.reset();
   return {
-      run("forest1", 190.4,
-          {ok("rio", 2.311, 0.128, 0.506, 0.2), ok("vio", 0.722, 0.214, 0.312, 0.1),
-           ok("radvio", 0.744, 0.068, 0.3114, 0.05), ok("rrxio", 1.335, 0.105, 0.187, 0.05)}),
+      run("forest1",
+          190.4,
+          {ok("rio", 2.311, 0.128, 0.506, 0.2),
+           ok("vio", 0.722, 0.214, 0.312, 0.1),
+           ok("radvio", 0.744, 0.068, 0.3114, 0.05),
+           ok("rrxio", 1.335, 0.105, 0.187, 0.05)}),
       fog,
-      run("field1", 1263.0,
-          {failed("rio", "diverged: speed 61.0 m/s > bound 50.0 m/s at t=3.000 s"), no_rpe,
+      run("field1",
+          1263.0,
+          {failed("rio", "diverged: speed 61.0 m/s > bound 50.0 m/s at t=3.000 s"),
+           no_rpe,
            ok("radvio", 1.834, 0.291, 0.097)}),  // rrxio not run
   };
 }
@@ -70,13 +82,15 @@ std::string lineStarting(const std::string& text, const std::string& start) {
 
 TEST(ResultsTable, PaperLayoutBoldFailureAndDash) {
   const ResultsTable t = formatResultsTable(fixtureRuns());
-  EXPECT_EQ(lineStarting(t.markdown, "| Sequence |"),
-            "| Sequence | Length [m] | APE RIO | APE VIO | APE RadVIO | APE RRxIO | RPE RIO | RPE VIO "
-            "| RPE RadVIO | RPE RRxIO | Drift RIO | Drift VIO | Drift RadVIO | Drift RRxIO |");
+  EXPECT_EQ(
+      lineStarting(t.markdown, "| Sequence |"),
+      "| Sequence | Length [m] | APE RIO | APE VIO | APE RadVIO | APE RRxIO | RPE RIO | RPE VIO "
+      "| RPE RadVIO | RPE RRxIO | Drift RIO | Drift VIO | Drift RadVIO | Drift RRxIO |");
   // the best of each group bold; 0.311 (RadVIO drift 0.3114) is not the best drift (0.187)
-  EXPECT_EQ(lineStarting(t.markdown, "| forest1 |"),
-            "| forest1 | 190 | 2.311 | **0.722** | 0.744 | 1.335 | 0.128 | 0.214 | **0.068** | 0.105 "
-            "| 0.506 | 0.312 | 0.311 | **0.187** |");
+  EXPECT_EQ(
+      lineStarting(t.markdown, "| forest1 |"),
+      "| forest1 | 190 | 2.311 | **0.722** | 0.744 | 1.335 | 0.128 | 0.214 | **0.068** | 0.105 "
+      "| 0.506 | 0.312 | 0.311 | **0.187** |");
   // failed configurations are ×; the fog loop shows the return-to-start drift and is marked †
   EXPECT_EQ(lineStarting(t.markdown, "| indoor_fog1 † |"),
             "| indoor_fog1 † | 65 | **0.500** | × | 0.600 | × | 0.050 | × | **0.040** | × "
@@ -124,12 +138,10 @@ TEST(ResultsTable, WrittenFromRunFoldersByTheCommand) {
 
   const ProcessResult missing = runProcess({RVIO_RADVIO_EXE, "table", (root / "nope").string()});
   EXPECT_EQ(missing.exit_code, 1);
-  EXPECT_NE(missing.output.find("nope: no such run folder or metrics.json file"),
-            std::string::npos)
+  EXPECT_NE(missing.output.find("nope: no such run folder or metrics.json file"), std::string::npos)
       << missing.output;
   std::filesystem::create_directories(root / "empty_run");
-  const ProcessResult empty =
-      runProcess({RVIO_RADVIO_EXE, "table", (root / "empty_run").string()});
+  const ProcessResult empty = runProcess({RVIO_RADVIO_EXE, "table", (root / "empty_run").string()});
   EXPECT_EQ(empty.exit_code, 1);
   EXPECT_NE(empty.output.find("empty_run/metrics.json: not found"), std::string::npos)
       << empty.output;

@@ -25,22 +25,32 @@ void printStats(const char* label, const std::optional<eval::ErrorStats>& s, con
     return;
   }
   std::printf("rmse %.4f  mean %.4f  median %.4f  std %.4f  min %.4f  max %.4f  (%zu %s)\n",
-              s->rmse, s->mean, s->median, s->std, s->min, s->max, s->count, count);
+              s->rmse,
+              s->mean,
+              s->median,
+              s->std,
+              s->min,
+              s->max,
+              s->count,
+              count);
 }
 
 int runEval(const std::vector<std::string>& args) {
-  ArgParser p("radvio eval",
-              "Score an estimated trajectory against ground truth, both TUM files\n"
-              "('t tx ty tz qx qy qz qw'). Poses are associated by nearest stamp within\n"
-              "--t-max-diff (as evo). APE: translation RMSE after alignment by the first pose\n"
-              "(evo --align_origin). RPE over --delta metres: consecutive segments with pairs from\n"
-              "the estimate (evo's default), and all pairs with pairs from the ground truth\n"
-              "(+-10% tolerance). Final drift and return-to-start drift in cm/m of ground-truth\n"
-              "path length. Failures (NaN, divergence, early stop) are reported, exit code 0.");
+  ArgParser p(
+      "radvio eval",
+      "Score an estimated trajectory against ground truth, both TUM files\n"
+      "('t tx ty tz qx qy qz qw'). Poses are associated by nearest stamp within\n"
+      "--t-max-diff (as evo). APE: translation RMSE after alignment by the first pose\n"
+      "(evo --align_origin). RPE over --delta metres: consecutive segments with pairs from\n"
+      "the estimate (evo's default), and all pairs with pairs from the ground truth\n"
+      "(+-10% tolerance). Final drift and return-to-start drift in cm/m of ground-truth\n"
+      "path length. Failures (NaN, divergence, early stop) are reported, exit code 0.");
   p.positional("GT.tum EST.tum", "ground truth, then the estimate", 2)
       .option("json", "OUT", "also write the metrics as metrics.json-style JSON to OUT")
       .option("name", "LABEL", "configuration name used in the JSON", std::string("estimate"))
-      .option("t-max-diff", "S", "largest stamp difference accepted by association [s]",
+      .option("t-max-diff",
+              "S",
+              "largest stamp difference accepted by association [s]",
               std::string("0.01"))
       .option("t-offset", "S", "offset added to the estimate's stamps [s]", std::string("0"))
       .option("delta", "M", "RPE segment length [m]", std::string("10"))
@@ -63,28 +73,31 @@ int runEval(const std::vector<std::string>& args) {
   const eval::Trajectory est = eval::readTum(est_path, eval::NonFiniteValues::kAccept);
   if (est.empty()) throw std::runtime_error(est_path + ": no pose in the file");
 
-  const eval::ConfigurationMetrics m =
-      eval::evaluateConfiguration(p.get("name"), gt, est, options);
+  const eval::ConfigurationMetrics m = eval::evaluateConfiguration(p.get("name"), gt, est, options);
   const double length = options.path_length_m.value_or(eval::pathLength(gt));
   const eval::Association a = eval::associate(gt, est, options.association);
 
   std::printf("ground truth  %s  (%zu poses, %.3f m)\n", gt_path.c_str(), gt.size(), length);
   std::printf("estimate      %s  (%zu poses, %zu associated, max |dt| %.3f ms)\n",
-              est_path.c_str(), est.size(), a.estimate.size(),
+              est_path.c_str(),
+              est.size(),
+              a.estimate.size(),
               nsToSeconds(a.max_abs_difference_ns) * 1e3);
-  std::printf("status        %s%s%s\n", m.failed ? "failed" : "ok", m.failed ? ": " : "",
+  std::printf("status        %s%s%s\n",
+              m.failed ? "failed" : "ok",
+              m.failed ? ": " : "",
               m.failure_reason.c_str());
   printStats("APE, origin-aligned [m]", m.ape, "poses");
   char label[2][64];
-  std::snprintf(label[0], sizeof label[0], "RPE %g m, consecutive, pairs from EST [m]",
-                options.rpe_delta_m);
-  std::snprintf(label[1], sizeof label[1], "RPE %g m, all pairs, pairs from GT [m]",
-                options.rpe_delta_m);
+  std::snprintf(
+      label[0], sizeof label[0], "RPE %g m, consecutive, pairs from EST [m]", options.rpe_delta_m);
+  std::snprintf(
+      label[1], sizeof label[1], "RPE %g m, all pairs, pairs from GT [m]", options.rpe_delta_m);
   printStats(label[0], m.rpe10, "pairs");
   printStats(label[1], m.rpe10_all_pairs, "pairs");
   std::printf("%-44s%s\n", "final drift", value(m.drift_cm_per_m, "cm/m").c_str());
-  std::printf("%-44s%s\n", "return-to-start drift",
-              value(m.return_to_start_cm_per_m, "cm/m").c_str());
+  std::printf(
+      "%-44s%s\n", "return-to-start drift", value(m.return_to_start_cm_per_m, "cm/m").c_str());
 
   if (const auto out = p.getOptional("json")) {
     eval::RunMetrics run;
@@ -98,8 +111,8 @@ int runEval(const std::vector<std::string>& args) {
   return 0;
 }
 
-const CommandRegistration reg{"eval", "score an estimate against ground truth (TUM files)",
-                              &runEval};
+const CommandRegistration reg{
+    "eval", "score an estimate against ground truth (TUM files)", &runEval};
 
 }  // namespace
 }  // namespace rvio::tools

@@ -14,8 +14,8 @@ int runTable(const std::vector<std::string>& args) {
               "Length, then APE, RPE 10 m and final drift for RIO, VIO, RadVIO, RRxIO; best per\n"
               "row in bold, x for a failure, - where a metric cannot be computed), from the\n"
               "metrics.json of each run folder, in the order given. Prints results.md.");
-  p.positional("RUN_DIR", "run folders (DIR/<scenario>/ of radvio run) or metrics.json files", -1,
-               1)
+  p.positional(
+       "RUN_DIR", "run folders (DIR/<scenario>/ of radvio run) or metrics.json files", -1, 1)
       .option("out", "DIR", "where results.md and results.csv go", std::string("."));
   try {
     if (!p.parse(args)) return 0;
@@ -29,8 +29,8 @@ int runTable(const std::vector<std::string>& args) {
   return 0;
 }
 
-const CommandRegistration reg{"table", "results table (results.md, results.csv) from runs",
-                              &runTable};
+const CommandRegistration reg{
+    "table", "results table (results.md, results.csv) from runs", &runTable};
 
 }  // namespace
 }  // namespace rvio::tools

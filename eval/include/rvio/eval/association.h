@@ -1,10 +1,11 @@
-// Time association of an estimate with a reference (ground truth), as evo's sync.associate_trajectories:
-// every pose of the trajectory with fewer poses (the estimate when both have as many) is matched to
-// the pose of the other with the nearest stamp, and kept if |Δt| ≤ max_difference. No interpolation.
-// A pose of the longer trajectory can be matched more than once, as in evo.
+// Time association of an estimate with a reference (ground truth), as evo's
+// sync.associate_trajectories: every pose of the trajectory with fewer poses (the estimate when
+// both have as many) is matched to the pose of the other with the nearest stamp, and kept if |Δt| ≤
+// max_difference. No interpolation. A pose of the longer trajectory can be matched more than once,
+// as in evo.
 //
-// In simulation, ground truth is written at exactly the estimator's output stamps, so every match has
-// Δt = 0 and association adds no error.
+// In simulation, ground truth is written at exactly the estimator's output stamps, so every match
+// has Δt = 0 and association adds no error.
 #pragma once
 
 #include "rvio/eval/trajectory.h"
@@ -25,7 +26,8 @@ struct Association {
 
 /// Both trajectories must have increasing stamps (readTum guarantees it); throws
 /// std::invalid_argument otherwise.
-Association associate(const Trajectory& reference, const Trajectory& estimate,
+Association associate(const Trajectory& reference,
+                      const Trajectory& estimate,
                       const AssociationOptions& options = {});
 
 }  // namespace rvio::eval

@@ -14,7 +14,8 @@ namespace rvio::eval {
 double pathLength(const Trajectory& trajectory);
 
 /// ‖p'_N − q_N‖ / L × 100 of associated trajectories (last poses); L > 0.
-double finalDriftCmPerM(const Trajectory& reference, const Trajectory& aligned_estimate,
+double finalDriftCmPerM(const Trajectory& reference,
+                        const Trajectory& aligned_estimate,
                         double path_length_m);
 
 /// ‖p_N − p₀‖ / L × 100 of the estimate; L > 0.

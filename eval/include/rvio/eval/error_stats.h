@@ -8,13 +8,13 @@
 namespace rvio::eval {
 
 struct ErrorStats {
-  double rmse = 0.0;    ///< √(Σe²/n)
+  double rmse = 0.0;  ///< √(Σe²/n)
   double mean = 0.0;
   double median = 0.0;  ///< mean of the two middle values for even n (numpy.median)
   double std = 0.0;     ///< population standard deviation (numpy.std, ddof = 0)
   double min = 0.0;
   double max = 0.0;
-  double sse = 0.0;     ///< Σe²
+  double sse = 0.0;  ///< Σe²
   size_t count = 0;
 };
 

@@ -33,7 +33,8 @@ std::optional<std::string> findNonFinitePose(const Trajectory& trajectory);
 /// `reference_span_s` is the time span of the whole ground truth, `path_length_m` its length.
 std::optional<std::string> divergenceReason(const Trajectory& reference,
                                             const Trajectory& aligned_estimate,
-                                            double reference_span_s, double path_length_m,
+                                            double reference_span_s,
+                                            double path_length_m,
                                             const DivergenceBounds& bounds);
 
 }  // namespace rvio::eval

@@ -31,8 +31,16 @@ class Json {
   Json(const char* s) : type_(Type::kString), string_(s) {}
   Json(std::string s) : type_(Type::kString), string_(std::move(s)) {}
 
-  static Json array() { Json j; j.type_ = Type::kArray; return j; }
-  static Json object() { Json j; j.type_ = Type::kObject; return j; }
+  static Json array() {
+    Json j;
+    j.type_ = Type::kArray;
+    return j;
+  }
+  static Json object() {
+    Json j;
+    j.type_ = Type::kObject;
+    return j;
+  }
 
   Type type() const { return type_; }
   bool isNull() const { return type_ == Type::kNull; }

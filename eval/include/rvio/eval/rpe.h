@@ -10,7 +10,8 @@
 // - consecutive (evo default): walk the poses summing step lengths ‖pₖ − pₖ₋₁‖; every time the sum
 //   reaches ≥ D record k and reset the sum to 0; pairs are successive recorded indices. The first
 //   ~D metres before the first boundary and the trailing remainder are not covered. No tolerance.
-// - all pairs (evo --all_pairs): for every i, the j > i whose cumulative distance dⱼ − dᵢ is nearest
+// - all pairs (evo --all_pairs): for every i, the j > i whose cumulative distance dⱼ − dᵢ is
+// nearest
 //   to D (the first on a tie), kept if |dⱼ − dᵢ − D| ≤ D·delta_tolerance (±1 m for 10 m).
 // The distances come from the estimate (evo default) or the reference (evo --pairs_from_reference).
 #pragma once
@@ -43,7 +44,8 @@ struct RpeResult {
 };
 
 /// RPE translation errors of an associated estimate (same size as the reference).
-RpeResult rpeTranslation(const Trajectory& reference, const Trajectory& estimate,
+RpeResult rpeTranslation(const Trajectory& reference,
+                         const Trajectory& estimate,
                          const RpeOptions& options);
 
 }  // namespace rvio::eval

@@ -11,10 +11,10 @@
 //                   "ape": {stats}, "rpe10": {stats}, "rpe10_all_pairs": {stats} }, ... } }
 //   {stats} = { "rmse", "mean", "median", "std", "min", "max", "sse", "count" }
 //
-// ape_m, rpe10_m, rpe10_all_pairs_m are RMSEs: APE after origin alignment; RPE over 10 m, consecutive
-// segments with pairs from the estimate (evo's default); all pairs with pairs from the reference.
-// A failed configuration keeps whatever metrics could still be computed (for diagnosis); the
-// results table shows × for it regardless.
+// ape_m, rpe10_m, rpe10_all_pairs_m are RMSEs: APE after origin alignment; RPE over 10 m,
+// consecutive segments with pairs from the estimate (evo's default); all pairs with pairs from the
+// reference. A failed configuration keeps whatever metrics could still be computed (for diagnosis);
+// the results table shows × for it regardless.
 #pragma once
 
 #include <optional>
@@ -33,8 +33,8 @@ struct ConfigurationMetrics {
   std::string name;  ///< rio, vio, radvio, rrxio (or any label)
   bool failed = false;
   std::string failure_reason;
-  std::optional<double> ape_m, rpe10_m, rpe10_all_pairs_m, drift_cm_per_m,
-      return_to_start_cm_per_m, ms_per_image, ms_per_radar_scan;
+  std::optional<double> ape_m, rpe10_m, rpe10_all_pairs_m, drift_cm_per_m, return_to_start_cm_per_m,
+      ms_per_image, ms_per_radar_scan;
   std::optional<ErrorStats> ape, rpe10, rpe10_all_pairs;
 };
 
@@ -60,7 +60,8 @@ struct EvaluationOptions {
 /// Scores `estimate` against `reference` (the whole ground truth). Never throws for a bad estimate:
 /// it is classified as failed (see failure.h). Throws std::invalid_argument if the reference is
 /// empty or not increasing in time.
-ConfigurationMetrics evaluateConfiguration(const std::string& name, const Trajectory& reference,
+ConfigurationMetrics evaluateConfiguration(const std::string& name,
+                                           const Trajectory& reference,
                                            const Trajectory& estimate,
                                            const EvaluationOptions& options = {},
                                            bool estimator_reported_divergence = false);
