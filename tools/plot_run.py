@@ -79,6 +79,21 @@ def read_csv(path, required):
     return cols
 
 
+def load_series(run_dir, names, suffix, required):
+    """(index, config, columns) for every <config><suffix> that exists and has data rows."""
+    series = []
+    for i, n in enumerate(names):
+        path = os.path.join(run_dir, n + suffix)
+        if not os.path.exists(path):
+            continue
+        cols = read_csv(path, required)
+        if cols and cols["t"]:
+            series.append((i, n, cols))
+        elif cols is not None:
+            note(path + ": no data rows, skipped")
+    return series
+
+
 def config_names(run_dir):
     names = [f[:-4] for f in os.listdir(run_dir) if f.endswith(".tum") and f != "groundtruth.tum"]
     for f in os.listdir(run_dir):
@@ -162,16 +177,7 @@ def gt_speed(run_dir):
 
 
 def plot_updates(plt, run_dir, out, names, status):
-    panels = []
-    for i, n in enumerate(names):
-        path = os.path.join(run_dir, n + "_updates.csv")
-        if not os.path.exists(path):
-            continue
-        cols = read_csv(path, ["t", "radar_points", "doppler_inliers"])
-        if cols and cols["t"]:
-            panels.append((i, n, cols))
-        elif cols is not None:
-            note(path + ": no data rows, skipped")
+    panels = load_series(run_dir, names, "_updates.csv", ["t", "radar_points", "doppler_inliers"])
     if not panels:
         note("no <config>_updates.csv: radar_updates.png skipped")
         return
@@ -236,14 +242,8 @@ def read_truth(run_dir):
 
 
 def plot_extrinsics(plt, run_dir, out, names, status):
-    series = []
-    for i, n in enumerate(names):
-        path = os.path.join(run_dir, n + "_extrinsics.csv")
-        if not os.path.exists(path):
-            continue
-        cols = read_csv(path, ["t", "px", "py", "pz", "qx", "qy", "qz", "qw"])
-        if cols and cols["t"]:
-            series.append((i, n, cols))
+    series = load_series(run_dir, names, "_extrinsics.csv",
+                         ["t", "px", "py", "pz", "qx", "qy", "qz", "qw"])
     if not series:
         note("no <config>_extrinsics.csv: radar_extrinsic.png skipped")
         return

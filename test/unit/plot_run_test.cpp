@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "rvio/eval/plots.h"
-#include "rvio/eval/run_metrics.h"
+#include "rvio/eval/run_folder.h"
 
 using namespace rvio;
 using namespace rvio::eval;
@@ -17,66 +17,58 @@ namespace {
 
 const std::string kScript = std::string(RVIO_SOURCE_DIR) + "/tools/plot_run.py";
 
-// A figure-eight at up to ~11 m/s; estimates drift (rio blows up), radar inliers drop when fast,
-// the radar extrinsic converges from an 80° error about the radar y axis.
-void writeFixtureRun(const fs::path& dir) {
-  fs::create_directories(dir);
-  Trajectory gt;
+// A figure-eight at up to ~13 m/s written with writeRunFolder (the writer `radvio run` uses):
+// estimates drift (rio blows up), radar inliers drop when fast, the radar extrinsic converges
+// from an 80° error about the radar y axis.
+RunMetrics writeFixtureRun(const fs::path& dir) {
+  RunOutput run;
+  run.scenario = "fixture";
   for (int k = 0; k <= 600; ++k) {
     const double t = 0.1 * k, w = 2 * M_PI / 60.0;
     StampedPose p;
     p.t_ns = secondsToNs(t);
     p.p_IB_I = Eigen::Vector3d(100 * std::sin(w * t), 40 * std::sin(2 * w * t), 2.0);
     p.q_IB = Eigen::AngleAxisd(w * t, Eigen::Vector3d::UnitZ());
-    gt.push_back(p);
+    run.ground_truth.push_back(p);
   }
-  writeTum((dir / "groundtruth.tum").string(), gt);
+  const Trajectory& gt = run.ground_truth;
   const struct {
     const char* name;
     double drift;
   } configs[] = {{"rio", 0.0}, {"vio", 0.004}, {"radvio", 0.001}, {"rrxio", 0.002}};
   for (const auto& c : configs) {
-    Trajectory est = gt;
-    for (size_t k = 0; k < est.size(); ++k) {
+    ConfigurationOutput out;
+    out.name = c.name;
+    out.estimate = gt;
+    for (size_t k = 0; k < gt.size(); ++k) {
       const double s = static_cast<double>(k);
-      est[k].p_IB_I += std::string(c.name) == "rio"
-                           ? Eigen::Vector3d(1e-3 * s * s, -5e-4 * s * s, 0)  // diverges
-                           : Eigen::Vector3d(c.drift * s, -c.drift * s * 0.5, 0);
+      out.estimate[k].p_IB_I += out.name == "rio"
+                                    ? Eigen::Vector3d(1e-3 * s * s, -5e-4 * s * s, 0)  // diverges
+                                    : Eigen::Vector3d(c.drift * s, -c.drift * s * 0.5, 0);
     }
-    writeTum((dir / (std::string(c.name) + ".tum")).string(), est);
-    std::ofstream u(dir / (std::string(c.name) + "_updates.csv"));
-    u << "t,radar_points,doppler_inliers,speed\n";
-    for (size_t k = 1; k < gt.size(); ++k) {
-      const double speed = (gt[k].p_IB_I - gt[k - 1].p_IB_I).norm() / 0.1;
-      const int points = 40 - static_cast<int>(2.5 * speed);
-      const int inliers =
-          static_cast<int>((speed > 4.0 ? 0.25 : 0.9) * points * (1.0 - c.drift * 50));
-      u << nsToSeconds(gt[k].t_ns) << "," << points << "," << std::max(inliers, 0) << "," << speed
-        << "\n";
+    for (size_t k = 1; k < gt.size() && out.name != "vio"; ++k) {
+      RadarUpdateRecord u;
+      u.t_ns = gt[k].t_ns;
+      u.speed_mps = (gt[k].p_IB_I - gt[k - 1].p_IB_I).norm() / 0.1;
+      u.radar_points = 40 - static_cast<int>(2.5 * u.speed_mps);
+      u.doppler_inliers =
+          static_cast<int>((u.speed_mps > 4.0 ? 0.25 : 0.9) * u.radar_points * (1 - c.drift * 50));
+      out.radar_updates.push_back(u);
     }
-    if (std::string(c.name) == "radvio") {
-      std::ofstream e(dir / "radvio_extrinsics.csv");
-      e << "t,px,py,pz,qx,qy,qz,qw\n";
+    if (out.name == "radvio") {
       for (int k = 0; k <= 600; ++k) {
         const double t = 0.1 * k, err = 80.0 * std::exp(-t / 3.0) * M_PI / 180.0;
-        const Eigen::Quaterniond q(Eigen::AngleAxisd(err, Eigen::Vector3d::UnitY()));
-        e << t << "," << 0.1 + 0.05 * std::exp(-t / 5.0) << ",0,-0.05," << q.x() << "," << q.y()
-          << "," << q.z() << "," << q.w() << "\n";
+        ExtrinsicRecord e;
+        e.t_ns = secondsToNs(t);
+        e.p_BR_B = Eigen::Vector3d(0.1 + 0.05 * std::exp(-t / 5.0), 0, -0.05);
+        e.q_BR = Eigen::AngleAxisd(err, Eigen::Vector3d::UnitY());
+        out.radar_extrinsic.push_back(e);
       }
-      std::ofstream truth(dir / "extrinsics_truth.csv");
-      truth << "t,px,py,pz,qx,qy,qz,qw\n0,0.1,0,-0.05,0,0,0,1\n";
     }
+    run.configurations.push_back(out);
   }
-  RunMetrics m;
-  m.scenario = "fixture";
-  ConfigurationMetrics rio;
-  rio.name = "rio";
-  rio.failed = true;
-  rio.failure_reason = "diverged";
-  ConfigurationMetrics radvio;
-  radvio.name = "radvio";
-  m.configurations = {rio, radvio};
-  writeRunMetrics((dir / "metrics.json").string(), m);
+  run.radar_extrinsic_truth = ExtrinsicRecord{0, Eigen::Vector3d(0.1, 0, -0.05), {1, 0, 0, 0}};
+  return writeRunFolder(dir.string(), run);
 }
 
 }  // namespace
@@ -85,7 +77,9 @@ TEST(PlotRun, WritesTheThreeFigures) {
   if (!pythonHasModule(systemPython(), "matplotlib")) GTEST_SKIP() << "python3-matplotlib missing";
   const fs::path dir = fs::path(RVIO_TEST_TMP_DIR) / "plot_run" / "fixture";
   fs::remove_all(dir);
-  writeFixtureRun(dir);
+  const RunMetrics m = writeFixtureRun(dir);
+  EXPECT_TRUE(m.find("rio")->failed);  // so the figure labels it "(failed)"
+  EXPECT_FALSE(m.find("radvio")->failed) << m.find("radvio")->failure_reason;
   const ProcessResult r = runPlotScript(kScript, dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* png : {"xy.png", "radar_updates.png", "radar_extrinsic.png"}) {

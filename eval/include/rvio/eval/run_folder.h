@@ -1,0 +1,62 @@
+// Writing a run folder (DIR/<scenario>/): what `radvio run` produces, in the formats that
+// tools/plot_run.py and `radvio table` read (README, "Run folder and figures").
+//
+//   groundtruth.tum, <config>.tum                     TUM trajectories
+//   <config>_updates.csv   t,radar_points,doppler_inliers,speed     one row per radar update
+//   <config>_extrinsics.csv, extrinsics_truth.csv     t,px,py,pz,qx,qy,qz,qw   (p_BR_B, q_BR)
+//   metrics.json                                      scored here with evaluateConfiguration
+#pragma once
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rvio/eval/run_metrics.h"
+
+namespace rvio::eval {
+
+struct RadarUpdateRecord {
+  TimeNs t_ns = 0;
+  int radar_points = 0;     ///< points in the scan given to the estimator
+  int doppler_inliers = 0;  ///< points its Doppler update accepted
+  double speed_mps = std::numeric_limits<double>::quiet_NaN();  ///< true speed; NaN: not written
+};
+
+struct ExtrinsicRecord {
+  TimeNs t_ns = 0;
+  Eigen::Vector3d p_BR_B = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_BR = Eigen::Quaterniond::Identity();
+};
+
+struct ConfigurationOutput {
+  std::string name;  ///< rio, vio, radvio, rrxio
+  Trajectory estimate;
+  bool estimator_reported_divergence = false;
+  std::optional<double> ms_per_image, ms_per_radar_scan;
+  std::vector<RadarUpdateRecord> radar_updates;  ///< empty: no _updates.csv
+  std::vector<ExtrinsicRecord> radar_extrinsic;  ///< empty: no _extrinsics.csv
+};
+
+struct RunOutput {
+  std::string scenario;
+  Trajectory ground_truth;
+  /// Path length of the noise-free simulated states (default: of ground_truth).
+  std::optional<double> length_m;
+  std::optional<double> duration_s, real_time_factor;
+  std::string drift_variant = "final";  ///< "return_to_start" for the fog loops
+  std::optional<ExtrinsicRecord> radar_extrinsic_truth;
+  std::vector<ConfigurationOutput> configurations;
+};
+
+/// Writes every file of the run into `dir` (created), scores each configuration against the
+/// ground truth and writes metrics.json; returns the metrics. Throws std::runtime_error naming a
+/// file that cannot be written.
+RunMetrics writeRunFolder(const std::string& dir,
+                          const RunOutput& run,
+                          EvaluationOptions options = {});
+
+void writeRadarUpdatesCsv(const std::string& path, const std::vector<RadarUpdateRecord>& rows);
+void writeExtrinsicsCsv(const std::string& path, const std::vector<ExtrinsicRecord>& rows);
+
+}  // namespace rvio::eval

@@ -1,0 +1,91 @@
+#include "rvio/eval/run_folder.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "rvio/eval/drift.h"
+
+namespace rvio::eval {
+namespace {
+
+using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
+
+File open(const std::string& path) {
+  File f(std::fopen(path.c_str(), "w"), &std::fclose);
+  if (!f) throw std::runtime_error(path + ": cannot be written");
+  return f;
+}
+
+void close(File f, const std::string& path) {
+  if (std::fclose(f.release()) != 0) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace
+
+void writeRadarUpdatesCsv(const std::string& path, const std::vector<RadarUpdateRecord>& rows) {
+  File f = open(path);
+  std::fprintf(f.get(), "t,radar_points,doppler_inliers,speed\n");
+  for (const RadarUpdateRecord& r : rows) {
+    std::fprintf(f.get(), "%.9f,%d,%d,", nsToSeconds(r.t_ns), r.radar_points, r.doppler_inliers);
+    if (std::isfinite(r.speed_mps)) std::fprintf(f.get(), "%.6f", r.speed_mps);
+    std::fprintf(f.get(), "\n");
+  }
+  close(std::move(f), path);
+}
+
+void writeExtrinsicsCsv(const std::string& path, const std::vector<ExtrinsicRecord>& rows) {
+  File f = open(path);
+  std::fprintf(f.get(), "t,px,py,pz,qx,qy,qz,qw\n");
+  for (const ExtrinsicRecord& r : rows) {
+    const Eigen::Quaterniond q = r.q_BR.normalized();
+    std::fprintf(f.get(),
+                 "%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n",
+                 nsToSeconds(r.t_ns),
+                 r.p_BR_B.x(),
+                 r.p_BR_B.y(),
+                 r.p_BR_B.z(),
+                 q.x(),
+                 q.y(),
+                 q.z(),
+                 q.w());
+  }
+  close(std::move(f), path);
+}
+
+RunMetrics writeRunFolder(const std::string& dir, const RunOutput& run, EvaluationOptions options) {
+  namespace fs = std::filesystem;
+  fs::create_directories(dir);
+  const auto path = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
+
+  writeTum(path("groundtruth.tum"), run.ground_truth);
+  if (run.radar_extrinsic_truth) {
+    writeExtrinsicsCsv(path("extrinsics_truth.csv"), {*run.radar_extrinsic_truth});
+  }
+  RunMetrics metrics;
+  metrics.scenario = run.scenario;
+  metrics.length_m = run.length_m ? run.length_m : pathLength(run.ground_truth);
+  metrics.duration_s = run.duration_s;
+  metrics.real_time_factor = run.real_time_factor;
+  metrics.drift_variant = run.drift_variant;
+  options.path_length_m = metrics.length_m;
+  for (const ConfigurationOutput& c : run.configurations) {
+    writeTum(path(c.name + ".tum"), c.estimate);
+    if (!c.radar_updates.empty())
+      writeRadarUpdatesCsv(path(c.name + "_updates.csv"), c.radar_updates);
+    if (!c.radar_extrinsic.empty()) {
+      writeExtrinsicsCsv(path(c.name + "_extrinsics.csv"), c.radar_extrinsic);
+    }
+    ConfigurationMetrics m = evaluateConfiguration(
+        c.name, run.ground_truth, c.estimate, options, c.estimator_reported_divergence);
+    m.ms_per_image = c.ms_per_image;
+    m.ms_per_radar_scan = c.ms_per_radar_scan;
+    metrics.configurations.push_back(m);
+  }
+  writeRunMetrics(path("metrics.json"), metrics);
+  return metrics;
+}
+
+}  // namespace rvio::eval
