@@ -1,5 +1,6 @@
 #include "rvio/eval/results_table.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,27 @@ const std::vector<std::pair<std::string, std::string>>& paperConfigurations() {
   static const std::vector<std::pair<std::string, std::string>> configs = {
       {"rio", "RIO"}, {"vio", "VIO"}, {"radvio", "RadVIO"}, {"rrxio", "RRxIO"}};
   return configs;
+}
+
+std::vector<RunMetrics> inPaperOrder(std::vector<RunMetrics> runs) {
+  static const std::vector<std::string> order = {"forest1",
+                                                 "forest2",
+                                                 "forest3",
+                                                 "forest4",
+                                                 "indoor_dark1",
+                                                 "indoor_dark2",
+                                                 "indoor_fog1",
+                                                 "indoor_fog2",
+                                                 "field1",
+                                                 "field2"};
+  const auto rank = [&](const RunMetrics& r) {
+    const auto it = std::find(order.begin(), order.end(), r.scenario);
+    return static_cast<size_t>(it - order.begin());
+  };
+  std::stable_sort(runs.begin(), runs.end(), [&](const RunMetrics& a, const RunMetrics& b) {
+    return rank(a) < rank(b);
+  });
+  return runs;
 }
 
 namespace {

@@ -133,3 +133,29 @@ TEST(RunMetricsJson, BadFieldsAreNamed) {
   EXPECT_THROW(readRunMetrics(std::string(RVIO_TEST_TMP_DIR) + "/no/such/metrics.json"),
                std::runtime_error);
 }
+
+TEST(Json, MutatedInputOnlyEverThrowsJsonError) {
+  // single-byte mutations, truncations and deep nesting of a valid document: never a crash or
+  // another exception type
+  const std::string doc =
+      "{\"a\": [1, -2.5e-3, true, null, \"x\\u00e9\\n\"], \"b\": {\"c\": {}}, \"d\": \"\"}";
+  const std::string alphabet = "{}[]\",:0-.eE+\\u nt";
+  int parsed = 0, rejected = 0;
+  for (size_t i = 0; i < doc.size(); ++i) {
+    for (const char c : alphabet) {
+      std::string m = doc;
+      m[i] = c;
+      for (const std::string& text : {m, doc.substr(0, i)}) {
+        try {
+          Json::parse(text);
+          ++parsed;
+        } catch (const JsonError&) {
+          ++rejected;
+        }
+      }
+    }
+  }
+  EXPECT_GT(parsed, 0);
+  EXPECT_GT(rejected, 0);
+  EXPECT_THROW(Json::parse(std::string(100000, '[')), JsonError);
+}

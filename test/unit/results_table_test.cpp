@@ -124,6 +124,7 @@ TEST(ResultsTable, WrittenFromRunFoldersByTheCommand) {
     writeRunMetrics((root / r.scenario / "metrics.json").string(), r);
     args.push_back((root / r.scenario).string());
   }
+  args.push_back("--keep-order");
   args.push_back("--out");
   args.push_back((root / "out").string());
   const ProcessResult p = runProcess(args);
@@ -145,4 +146,16 @@ TEST(ResultsTable, WrittenFromRunFoldersByTheCommand) {
   EXPECT_EQ(empty.exit_code, 1);
   EXPECT_NE(empty.output.find("empty_run/metrics.json: not found"), std::string::npos)
       << empty.output;
+}
+
+TEST(ResultsTable, PaperRowOrder) {
+  std::vector<RunMetrics> runs;
+  for (const char* name : {"field2", "extra_b", "forest1", "indoor_fog1", "extra_a", "forest4"}) {
+    runs.push_back(run(name, 1.0, {}));
+  }
+  std::vector<std::string> got;
+  for (const RunMetrics& r : inPaperOrder(runs)) got.push_back(r.scenario);
+  const std::vector<std::string> want = {
+      "forest1", "forest4", "indoor_fog1", "field2", "extra_b", "extra_a"};
+  EXPECT_EQ(got, want);
 }

@@ -21,6 +21,10 @@ namespace rvio::eval {
 /// (configuration key in metrics.json, title in the table), in the paper's column order.
 const std::vector<std::pair<std::string, std::string>>& paperConfigurations();
 
+/// The runs sorted into the paper's row order (forest1–4, indoor_dark1–2, indoor_fog1–2,
+/// field1–2); other scenarios follow in their given order.
+std::vector<RunMetrics> inPaperOrder(std::vector<RunMetrics> runs);
+
 struct ResultsTable {
   std::string markdown;
   std::string csv;
