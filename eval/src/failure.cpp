@@ -40,6 +40,8 @@ std::optional<std::string> divergenceReason(const Trajectory& reference,
   }
   const double error_bound =
       std::max(bounds.min_divergence_error_m, bounds.divergence_fraction_of_path * path_length_m);
+  const TimeNs window_ns = secondsToNs(bounds.speed_window_s);
+  size_t lag = 0;
   for (size_t i = 0; i < aligned_estimate.size(); ++i) {
     const double e = (aligned_estimate[i].p_IB_I - reference[i].p_IB_I).norm();
     if (e > error_bound) {
@@ -48,9 +50,14 @@ std::optional<std::string> divergenceReason(const Trajectory& reference,
                     error_bound,
                     nsToSeconds(aligned_estimate[i].t_ns));
     }
-    if (i == 0 || aligned_estimate[i].t_ns <= aligned_estimate[i - 1].t_ns) continue;
-    const double dt = nsToSeconds(aligned_estimate[i].t_ns - aligned_estimate[i - 1].t_ns);
-    const double speed = (aligned_estimate[i].p_IB_I - aligned_estimate[i - 1].p_IB_I).norm() / dt;
+    // mean speed since the latest pose at least speed_window_s earlier
+    while (lag + 1 < i && aligned_estimate[i].t_ns - aligned_estimate[lag + 1].t_ns >= window_ns) {
+      ++lag;
+    }
+    const TimeNs dt_ns = aligned_estimate[i].t_ns - aligned_estimate[lag].t_ns;
+    if (i == 0 || dt_ns < window_ns) continue;
+    const double speed =
+        (aligned_estimate[i].p_IB_I - aligned_estimate[lag].p_IB_I).norm() / nsToSeconds(dt_ns);
     if (speed > bounds.max_speed_mps) {
       return format("diverged: speed %.1f m/s > bound %.1f m/s at t=%.3f s",
                     speed,

@@ -295,15 +295,23 @@ TEST(Failure, EstimatorFlagNanDivergenceAndShortCoverage) {
       << d.failure_reason;
   EXPECT_TRUE(d.ape_m);  // kept for diagnosis
 
-  // 10 Hz at 10 m/s; a 6 m jump in 0.1 s is 61 m/s > 50 m/s while the error (6 m) is in bounds
+  // 10 Hz at 10 m/s; a 30 m jump: over the 0.5 s window ‖(5, 0, 30)‖ / 0.5 s = 60.8 m/s > 50 m/s
+  // while the error (30 m) is in bounds
   Trajectory ref10, fast;
   for (int k = 0; k <= 100; ++k) ref10.push_back(pose(0.1 * k, Eigen::Vector3d(k, 0, 0)));
   fast = ref10;
-  for (size_t k = 60; k < fast.size(); ++k) fast[k].p_IB_I.z() = 6.0;
+  for (size_t k = 60; k < fast.size(); ++k) fast[k].p_IB_I.z() = 30.0;
   const ConfigurationMetrics f = evaluateConfiguration("x", ref10, fast);
   EXPECT_NE(f.failure_reason.find("speed 60.8 m/s > bound 50.0 m/s at t=6.000 s"),
             std::string::npos)
       << f.failure_reason;
+  // a filter update's 0.3 m step between 400 Hz outputs (120 m/s instantaneous) is no divergence
+  Trajectory ref400, stepped;
+  for (int k = 0; k <= 4000; ++k)
+    ref400.push_back(pose(k / 400.0, Eigen::Vector3d(k / 40.0, 0, 0)));
+  stepped = ref400;
+  for (size_t k = 2000; k < stepped.size(); ++k) stepped[k].p_IB_I.y() = 0.3;
+  EXPECT_FALSE(evaluateConfiguration("x", ref400, stepped).failed);
 
   const Trajectory early(ref.begin(), ref.begin() + 80);  // stops at 79 s of 100 s
   EXPECT_NE(evaluateConfiguration("x", ref, early).failure_reason.find("covers only"),

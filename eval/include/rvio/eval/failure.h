@@ -8,8 +8,10 @@
 //      truth's time span;
 //   5. it diverged: after origin alignment some position error exceeds
 //        max(min_divergence_error_m, divergence_fraction_of_path × L)  (default max(10 m, 0.5·L)),
-//      or a speed between consecutive estimated poses exceeds max_speed_mps (default 50 m/s, four
-//      times the fastest scenario), which catches a blow-up before the position error grows.
+//      or the estimated speed exceeds max_speed_mps (default 50 m/s, four times the fastest
+//      scenario), which catches a blow-up before the position error grows. The speed is the mean
+//      over ≥ speed_window_s (0.5 s) so that a filter update's position step at a high output rate
+//      (0.2 m in 2.5 ms is 80 m/s) is not mistaken for divergence.
 #pragma once
 
 #include <optional>
@@ -23,6 +25,7 @@ struct DivergenceBounds {
   double min_divergence_error_m = 10.0;
   double divergence_fraction_of_path = 0.5;
   double max_speed_mps = 50.0;
+  double speed_window_s = 0.5;
   double min_time_coverage = 0.9;
 };
 
