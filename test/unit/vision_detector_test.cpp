@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <map>
 #include <opencv2/imgproc.hpp>
 
 #include "rvio/estimator/vision/feature_detector.h"
@@ -44,7 +45,7 @@ TEST(VisionDetector, FindsTheKnownCornersAndNothingElse) {
     EXPECT_LT(nearest(corners, c.pixel), 8.0) << "spurious candidate at " << c.pixel.transpose();
     EXPECT_GE(c.score, 5.0);
     EXPECT_TRUE(c.level == 1 || c.level == 2);
-    EXPECT_TRUE(c.patch.isValidRange(0, 2));
+    EXPECT_TRUE(MultilevelPatch::fits(pyr, c.pixel, 2));
     found.push_back(c.pixel);
   }
   for (const auto& corner : corners) {
@@ -116,4 +117,25 @@ TEST(VisionDetector, ValidRadiusLimitsCandidates) {
   const auto cands = detectCandidates(pyr, opt);
   ASSERT_FALSE(cands.empty());
   for (const auto& c : cands) EXPECT_LE((c.pixel - Eigen::Vector2d(359.5, 269.5)).norm(), 150.0);
+}
+
+// The per-cell pre-selection only drops candidates; each cell keeps at most max_per_cell.
+TEST(VisionDetector, CellPreselectionKeepsASubsetPerCell) {
+  const rvio::test::BlobTexture tex(9, 720, 540, 3000);
+  ImagePyramid pyr;
+  pyr.build(tex.render(), 4);
+  DetectorOptions all;
+  all.max_per_cell = 0;
+  const auto full = detectCandidates(pyr, all);
+  const auto culled = detectCandidates(pyr, {});
+  ASSERT_GT(full.size(), culled.size());
+  std::map<std::pair<int, int>, int> per_cell;
+  for (const auto& c : culled) {
+    ++per_cell[{static_cast<int>(c.pixel.x() / 32), static_cast<int>(c.pixel.y() / 32)}];
+    bool found = false;
+    for (const auto& f : full)
+      found = found || ((f.pixel - c.pixel).norm() == 0 && f.score == c.score);
+    EXPECT_TRUE(found);
+  }
+  for (const auto& [cell, n] : per_cell) EXPECT_LE(n, 4);
 }

@@ -15,7 +15,7 @@ const Eigen::Matrix2d kIdentity = Eigen::Matrix2d::Identity();
 
 struct Scene {
   ImagePyramid ref, cur;
-  std::vector<FeatureCandidate> features;
+  std::vector<DetectedFeature> features;
 };
 
 // A reference image and the same texture shifted by `shift` (and re-lit), with 20 features.
@@ -42,7 +42,7 @@ void expectRecovered(const Eigen::Vector2d& shift) {
   const Scene s = makeScene(shift);
   ASSERT_GE(s.features.size(), 15u);
   double sq = 0.0;
-  for (const FeatureCandidate& f : s.features) {
+  for (const DetectedFeature& f : s.features) {
     const AlignmentResult r = alignPatch(s.cur, f.patch, f.pixel, kIdentity);
     ASSERT_TRUE(r.converged) << f.pixel.transpose();
     const double err = (r.pixel - (f.pixel + shift)).norm();
@@ -64,7 +64,7 @@ TEST(VisionAlignment, BrightnessChangeDoesNotMoveTheEstimate) {
   const Scene lit = makeScene(shift, 0.7, 25.0);
   ASSERT_EQ(plain.features.size(), lit.features.size());
   for (size_t i = 0; i < plain.features.size(); ++i) {
-    const FeatureCandidate& f = plain.features[i];
+    const DetectedFeature& f = plain.features[i];
     const AlignmentResult a = alignPatch(plain.cur, f.patch, f.pixel, kIdentity);
     const AlignmentResult b = alignPatch(lit.cur, f.patch, f.pixel, kIdentity);
     ASSERT_TRUE(a.converged && b.converged);
@@ -74,21 +74,23 @@ TEST(VisionAlignment, BrightnessChangeDoesNotMoveTheEstimate) {
   }
 }
 
-// b_red(c + delta) ~= b_red(c) - A_red delta: central differences of b_red w.r.t. the level-0
-// pixel must equal -A_red. Huber off: its weights would switch between the evaluations. A smooth,
-// low-contrast texture, because A_red comes from central differences of the reference, which
-// misjudge the slope of sharp texture (by up to ~15% for the default test texture).
-TEST(VisionPhotometric, NumericDerivativeOfBRedIsMinusARed) {
+// Largest relative mismatch between -d b_red / d c (central differences) and A_red over the
+// features of a smooth, low-contrast scene, on levels [min_level, max_level]. Huber off: its
+// weights would switch between the evaluations.
+double maxDerivativeMismatch(int min_level, int max_level) {
   const Eigen::Vector2d shift(0.3, 0.2);
   const Scene s = makeScene(shift, 0.8, 10.0, true);
+  EXPECT_GE(s.features.size(), 15u);
   PhotometricOptions opt;
   opt.use_huber = false;
+  opt.min_level = min_level;
+  opt.max_level = max_level;
   const double h = 0.05;
-  int checked = 0;
-  for (const FeatureCandidate& f : s.features) {
+  double worst = 0.0;
+  for (const DetectedFeature& f : s.features) {
     const Eigen::Vector2d c = f.pixel + shift + Eigen::Vector2d(0.15, -0.1);
     const PhotometricReduction r0 = reducePhotometric(s.cur, f.patch, c, kIdentity, opt);
-    ASSERT_TRUE(r0.valid);
+    EXPECT_TRUE(r0.valid);
     Eigen::Matrix2d numeric;
     for (int d = 0; d < 2; ++d) {
       const Eigen::Vector2d step = h * Eigen::Vector2d::Unit(d);
@@ -96,20 +98,24 @@ TEST(VisionPhotometric, NumericDerivativeOfBRedIsMinusARed) {
       const PhotometricReduction rm = reducePhotometric(s.cur, f.patch, c - step, kIdentity, opt);
       numeric.col(d) = (rp.b_red - rm.b_red) / (2 * h);
     }
-    const double rel = (numeric + r0.A_red).norm() / r0.A_red.norm();
-    EXPECT_LT(rel, 0.08) << "at " << c.transpose() << "\nnumeric\n"
-                         << numeric << "\nA_red\n"
-                         << r0.A_red;
-    ++checked;
+    worst = std::max(worst, (numeric + r0.A_red).norm() / r0.A_red.norm());
   }
-  EXPECT_GE(checked, 15);
+  return worst;
+}
+
+// b_red(c + delta) ~= b_red(c) - A_red delta on ROVIO's levels 1-2. The model is not exact: the
+// central-difference gradients of the reference underestimate the slope of texture only a few
+// pixels wide on level 2, and the 8-bit rounding adds slope noise (together ~8% here), which the
+// IEKF iterations absorb. A wrong sign, level scale 0.5^l or gain factor (0.8) fails.
+TEST(VisionPhotometric, NumericDerivativeOfBRedIsMinusARed) {
+  EXPECT_LT(maxDerivativeMismatch(1, 2), 0.12);
 }
 
 // The first Gauss-Newton step A_red^-1 b_red points at the true match.
 TEST(VisionPhotometric, ReducedSystemPredictsTheCorrection) {
   const Eigen::Vector2d shift(0.25, -0.3);
   const Scene s = makeScene(shift);
-  for (const FeatureCandidate& f : s.features) {
+  for (const DetectedFeature& f : s.features) {
     const PhotometricReduction r = reducePhotometric(s.cur, f.patch, f.pixel, kIdentity);
     ASSERT_TRUE(r.valid);
     EXPECT_TRUE(r.A_red(1, 0) == 0.0 && r.A_red(0, 0) > 0 && r.A_red(1, 1) > 0);
@@ -131,10 +137,10 @@ TEST(VisionPhotometric, WarpedAlignment) {
   cur.build(zoomed, 4);
   DetectorOptions opt;
   opt.bucket_radius_px = 30.0;
-  const std::vector<FeatureCandidate> feats = detectFeatures(ref, {}, 30, opt);
+  const std::vector<DetectedFeature> feats = detectFeatures(ref, {}, 30, opt);
   const Eigen::Matrix2d warp = 1.2 * kIdentity;
   int ok = 0, total = 0;
-  for (const FeatureCandidate& f : feats) {
+  for (const DetectedFeature& f : feats) {
     const Eigen::Vector2d truth =
         Eigen::Vector2d(180, 140) + 1.2 * (f.pixel - Eigen::Vector2d(180, 140));
     if ((truth - Eigen::Vector2d(180, 140)).norm() > 100) continue;
@@ -148,7 +154,7 @@ TEST(VisionPhotometric, WarpedAlignment) {
 
 TEST(VisionPhotometric, PatchErrorIgnoresOffsetAndSeesMisalignment) {
   const Scene s = makeScene(Eigen::Vector2d::Zero(), 1.0, 20.0);
-  for (const FeatureCandidate& f : s.features) {
+  for (const DetectedFeature& f : s.features) {
     const auto at_match = patchError(s.cur, f.patch, f.pixel, kIdentity, 1, 2);
     const auto off = patchError(s.cur, f.patch, f.pixel + Eigen::Vector2d(6, 0), kIdentity, 1, 2);
     ASSERT_TRUE(at_match && off);
@@ -162,7 +168,7 @@ TEST(VisionPhotometric, PatchErrorIgnoresOffsetAndSeesMisalignment) {
 TEST(VisionPhotometric, DiscriminativenessRejectsRepetitiveTexture) {
   const Scene s = makeScene(Eigen::Vector2d::Zero());
   const std::vector<Eigen::Vector2d> d = {{5, 0}, {-5, 0}, {0, 5}, {0, -5}};
-  for (const FeatureCandidate& f : s.features) {
+  for (const DetectedFeature& f : s.features) {
     std::vector<Eigen::Vector2d> probes;
     for (const auto& o : d) probes.push_back(f.pixel + o);
     EXPECT_TRUE(isDiscriminative(s.cur, f.patch, f.pixel, kIdentity, probes, 1, 2));

@@ -106,3 +106,21 @@ TEST(VisionPatch, InvalidNearTheBorderAndForNonFinitePixels) {
   EXPECT_FALSE(MultilevelPatch::extract(pyr, Eigen::Vector2d(-1e9, 50), 2).isValid(0));
   EXPECT_DOUBLE_EQ(MultilevelPatch::extract(pyr, Eigen::Vector2d(50, 50), 2).score(0, 2), 0.0);
 }
+
+// fits() is the sampling-free twin of extract()'s validity, including near every border.
+TEST(VisionPatch, FitsAgreesWithExtract) {
+  ImagePyramid pyr;
+  pyr.build(cv::Mat(91, 123, CV_8UC1, cv::Scalar(50)), 4);
+  const Eigen::Matrix2d warp = (Eigen::Matrix2d() << 1.1, 0.2, -0.1, 0.9).finished();
+  int inside = 0;
+  for (double y = -3; y < 95; y += 1.7) {
+    for (double x = -3; x < 127; x += 1.3) {
+      for (const Eigen::Matrix2d& w : {Eigen::Matrix2d::Identity().eval(), warp}) {
+        const bool valid = MultilevelPatch::extract(pyr, {x, y}, 2, w).isValidRange(0, 2);
+        ASSERT_EQ(MultilevelPatch::fits(pyr, {x, y}, 2, w), valid) << x << " " << y;
+        inside += valid;
+      }
+    }
+  }
+  EXPECT_GT(inside, 100);
+}

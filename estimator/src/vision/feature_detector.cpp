@@ -28,24 +28,61 @@ std::vector<FeatureCandidate> detectCandidates(const ImagePyramid& pyramid,
                                                const DetectorOptions& options) {
   std::vector<FeatureCandidate> out;
   if (pyramid.empty()) return out;
-  const Eigen::Vector2d centre(0.5 * (pyramid.level(0).cols - 1),
-                               0.5 * (pyramid.level(0).rows - 1));
+  const cv::Mat& image0 = pyramid.level(0);
+  const Eigen::Vector2d centre(0.5 * (image0.cols - 1), 0.5 * (image0.rows - 1));
+
+  // FAST corners that fit, with their response
+  struct Corner {
+    Eigen::Vector2d pixel;
+    int level;
+    float response;
+    int cell;
+  };
+  std::vector<Corner> corners;
+  const bool gridded = options.max_per_cell > 0 && options.cell_size_px > 0.0;
+  const int cells_x = gridded ? static_cast<int>(std::ceil(image0.cols / options.cell_size_px)) : 1;
   std::vector<cv::KeyPoint> keypoints;
   const int last = std::min(options.max_level, pyramid.numLevels() - 1);
   for (int l = std::max(options.min_level, 0); l <= last; ++l) {
     keypoints.clear();
     cv::FAST(pyramid.level(l), keypoints, options.fast_threshold, true);
     for (const cv::KeyPoint& kp : keypoints) {
-      FeatureCandidate c;
-      c.pixel = pyramid.toLevel0(Eigen::Vector2d(kp.pt.x, kp.pt.y), l);
-      if ((c.pixel - centre).norm() > options.valid_radius_px) continue;
-      c.level = l;
-      c.patch = MultilevelPatch::extract(pyramid, c.pixel, options.patch_max_level);
-      if (!c.patch.isValidRange(0, options.patch_max_level)) continue;
-      c.score = c.patch.score(options.score_min_level, options.score_max_level);
-      if (!(c.score >= options.min_score)) continue;
-      out.push_back(std::move(c));
+      const Eigen::Vector2d pixel = pyramid.toLevel0(Eigen::Vector2d(kp.pt.x, kp.pt.y), l);
+      if ((pixel - centre).norm() > options.valid_radius_px) continue;
+      if (!MultilevelPatch::fits(pyramid, pixel, options.patch_max_level)) continue;
+      const int cell = gridded ? static_cast<int>(pixel.y() / options.cell_size_px) * cells_x +
+                                     static_cast<int>(pixel.x() / options.cell_size_px)
+                               : 0;
+      corners.push_back({pixel, l, kp.response, cell});
     }
+  }
+
+  // keep the strongest responses per cell: a small sorted top-k per cell, ties to the earlier
+  std::vector<const Corner*> kept;
+  if (gridded) {
+    const int cells_y = static_cast<int>(std::ceil(image0.rows / options.cell_size_px));
+    const int k = options.max_per_cell;
+    std::vector<const Corner*> top(static_cast<size_t>(cells_x) * cells_y * k, nullptr);
+    for (const Corner& c : corners) {
+      const Corner** slot = top.data() + static_cast<size_t>(c.cell) * k;
+      if (slot[k - 1] && slot[k - 1]->response >= c.response) continue;
+      int i = k - 1;
+      for (; i > 0 && (!slot[i - 1] || slot[i - 1]->response < c.response); --i)
+        slot[i] = slot[i - 1];
+      slot[i] = &c;
+    }
+    for (const Corner* c : top) {
+      if (c) kept.push_back(c);
+    }
+  } else {
+    for (const Corner& c : corners) kept.push_back(&c);
+  }
+  for (const Corner* c : kept) {
+    const MultilevelPatch patch = MultilevelPatch::extractLevels(
+        pyramid, c->pixel, options.score_min_level, options.score_max_level);
+    const double score = patch.score(options.score_min_level, options.score_max_level);
+    if (!(score >= options.min_score)) continue;
+    out.push_back({c->pixel, c->level, score});
   }
   return out;
 }
@@ -85,14 +122,18 @@ std::vector<int> selectByBucketing(const std::vector<FeatureCandidate>& candidat
   return picked;
 }
 
-std::vector<FeatureCandidate> detectFeatures(const ImagePyramid& pyramid,
-                                             const std::vector<Eigen::Vector2d>& existing_pixels,
-                                             int max_new,
-                                             const DetectorOptions& options) {
-  std::vector<FeatureCandidate> candidates = detectCandidates(pyramid, options);
-  std::vector<FeatureCandidate> out;
+std::vector<DetectedFeature> detectFeatures(const ImagePyramid& pyramid,
+                                            const std::vector<Eigen::Vector2d>& existing_pixels,
+                                            int max_new,
+                                            const DetectorOptions& options) {
+  const std::vector<FeatureCandidate> candidates = detectCandidates(pyramid, options);
+  std::vector<DetectedFeature> out;
   for (int i : selectByBucketing(candidates, existing_pixels, max_new, options)) {
-    out.push_back(std::move(candidates[i]));
+    const FeatureCandidate& c = candidates[i];
+    out.push_back({c.pixel,
+                   c.level,
+                   c.score,
+                   MultilevelPatch::extract(pyramid, c.pixel, options.patch_max_level)});
   }
   return out;
 }

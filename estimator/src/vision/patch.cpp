@@ -7,15 +7,39 @@
 
 namespace rvio::estimator::vision {
 
+namespace {
+constexpr int kBordered = kPatchSize + 2;
+}
+
 MultilevelPatch MultilevelPatch::extract(const ImagePyramid& pyramid,
                                          const Eigen::Vector2d& pixel0,
                                          int max_level,
                                          const Eigen::Matrix2d& warp) {
+  return extractLevels(pyramid, pixel0, 0, max_level, warp);
+}
+
+bool MultilevelPatch::fits(const ImagePyramid& pyramid,
+                           const Eigen::Vector2d& pixel0,
+                           int max_level,
+                           const Eigen::Matrix2d& warp) {
+  if (max_level < 0 || max_level >= pyramid.numLevels() || !pixel0.allFinite()) return false;
+  for (int l = 0; l <= max_level; ++l) {
+    if (!detail::gridFits(pyramid.level(l), pyramid.toLevel(pixel0, l), warp, kBordered)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+MultilevelPatch MultilevelPatch::extractLevels(const ImagePyramid& pyramid,
+                                               const Eigen::Vector2d& pixel0,
+                                               int min_level,
+                                               int max_level,
+                                               const Eigen::Matrix2d& warp) {
   MultilevelPatch mp;
   mp.num_levels_ = std::clamp(max_level + 1, 0, pyramid.numLevels());
-  constexpr int kBordered = kPatchSize + 2;
   float sample[kBordered * kBordered];
-  for (int l = 0; l < mp.num_levels_; ++l) {
+  for (int l = std::max(min_level, 0); l < mp.num_levels_; ++l) {
     Patch& p = mp.patches_[l];
     p.valid =
         pixel0.allFinite() &&
@@ -54,7 +78,7 @@ Eigen::Matrix2d MultilevelPatch::structureTensor(int min_level, int max_level) c
       xy += p.dx[k] * p.dy[k];
       yy += p.dy[k] * p.dy[k];
     }
-    const double w = std::pow(0.25, l);
+    const double w = ImagePyramid::scale(l) * ImagePyramid::scale(l);  // 0.25^l
     h(0, 0) += w * xx;
     h(0, 1) += w * xy;
     h(1, 1) += w * yy;

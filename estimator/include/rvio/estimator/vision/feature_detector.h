@@ -19,6 +19,8 @@ struct DetectorOptions {
   int score_max_level = 2;
   double min_score = 5.0;  ///< candidates below are dropped
   double valid_radius_px = std::numeric_limits<double>::infinity();  ///< from the image centre
+  double cell_size_px = 32.0;  ///< pre-selection grid (level-0 px) before the patch score ...
+  int max_per_cell = 4;        ///< ... keeps the strongest FAST responses per cell (0: keep all)
   int num_buckets = 100;
   double bucket_radius_px = 100.0;  ///< existing/added features demote candidates within this
 };
@@ -26,12 +28,22 @@ struct DetectorOptions {
 struct FeatureCandidate {
   Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  ///< level 0
   int level = 0;                                    ///< level FAST found it on
+  double score = 0.0;                               ///< MultilevelPatch::score(score levels)
+};
+
+/// A selected new feature with its reference patch.
+struct DetectedFeature {
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();  ///< level 0
+  int level = 0;
   double score = 0.0;
   MultilevelPatch patch;  ///< levels 0..patch_max_level, all valid
 };
 
-/// Every FAST corner on the detection levels whose patch is valid on levels 0..patch_max_level,
-/// inside valid_radius_px, with score >= min_score; level-0 pixels. Empty for an empty pyramid.
+/// The FAST corners (non-max suppressed) on the detection levels whose patch fits on levels
+/// 0..patch_max_level, inside valid_radius_px, with score >= min_score; level-0 pixels. Before
+/// scoring, only the max_per_cell strongest FAST responses of every cell_size_px cell are kept:
+/// bucketing picks at most one feature per cell anyway, and scoring all corners of a textured
+/// image (thousands at threshold 5) would cost tens of ms. Empty for an empty pyramid.
 std::vector<FeatureCandidate> detectCandidates(const ImagePyramid& pyramid,
                                                const DetectorOptions& options = {});
 
@@ -45,10 +57,10 @@ std::vector<int> selectByBucketing(const std::vector<FeatureCandidate>& candidat
                                    int max_new,
                                    const DetectorOptions& options = {});
 
-/// detectCandidates + selectByBucketing: up to max_new new features, best first.
-std::vector<FeatureCandidate> detectFeatures(const ImagePyramid& pyramid,
-                                             const std::vector<Eigen::Vector2d>& existing_pixels,
-                                             int max_new,
-                                             const DetectorOptions& options = {});
+/// detectCandidates + selectByBucketing + patch extraction: up to max_new features, best first.
+std::vector<DetectedFeature> detectFeatures(const ImagePyramid& pyramid,
+                                            const std::vector<Eigen::Vector2d>& existing_pixels,
+                                            int max_new,
+                                            const DetectorOptions& options = {});
 
 }  // namespace rvio::estimator::vision

@@ -40,6 +40,20 @@ class MultilevelPatch {
                                  int max_level,
                                  const Eigen::Matrix2d& warp = Eigen::Matrix2d::Identity());
 
+  /// Like extract(), but only samples levels min_level..max_level (the others stay invalid).
+  static MultilevelPatch extractLevels(const ImagePyramid& pyramid,
+                                       const Eigen::Vector2d& pixel0,
+                                       int min_level,
+                                       int max_level,
+                                       const Eigen::Matrix2d& warp = Eigen::Matrix2d::Identity());
+
+  /// True if extract() would give valid patches on every level 0..max_level (no sampling; use
+  /// it as the "in frame" test of a predicted feature).
+  static bool fits(const ImagePyramid& pyramid,
+                   const Eigen::Vector2d& pixel0,
+                   int max_level,
+                   const Eigen::Matrix2d& warp = Eigen::Matrix2d::Identity());
+
   int numLevels() const { return num_levels_; }
   const Patch& level(int l) const { return patches_[l]; }
   bool isValid(int l) const { return l >= 0 && l < num_levels_ && patches_[l].valid; }

@@ -1,0 +1,105 @@
+#include "sampling.h"
+
+#include <cmath>
+
+namespace rvio::estimator::vision::detail {
+namespace {
+
+constexpr int kMaxGrid = 16;
+
+/// Keys cubic-convolution weights of the 4 taps x0-1 .. x0+2 for the fraction t in [0, 1).
+inline void cubicWeights(float t, float* w) {
+  const float t2 = t * t, t3 = t2 * t;
+  w[0] = -0.5f * t3 + t2 - 0.5f * t;
+  w[1] = 1.5f * t3 - 2.5f * t2 + 1.0f;
+  w[2] = -1.5f * t3 + 2.0f * t2 + 0.5f * t;
+  w[3] = 0.5f * t3 - 0.5f * t2;
+}
+
+/// Translation only: every sample has the same fractions, so filter rows then columns.
+void sampleTranslated(const cv::Mat& image, double x_first, double y_first, int n, float* out) {
+  const int x0 = static_cast<int>(std::floor(x_first));
+  const int y0 = static_cast<int>(std::floor(y_first));
+  float wx[4], wy[4];
+  cubicWeights(static_cast<float>(x_first - x0), wx);
+  cubicWeights(static_cast<float>(y_first - y0), wy);
+  float rows[(kMaxGrid + 3) * kMaxGrid];
+  for (int r = 0; r < n + 3; ++r) {
+    const uchar* src = image.ptr<uchar>(y0 - 1 + r) + (x0 - 1);
+    float* dst = rows + r * n;
+    for (int j = 0; j < n; ++j) {
+      dst[j] = wx[0] * src[j] + wx[1] * src[j + 1] + wx[2] * src[j + 2] + wx[3] * src[j + 3];
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const float* r0 = rows + i * n;
+    for (int j = 0; j < n; ++j) {
+      out[i * n + j] =
+          wy[0] * r0[j] + wy[1] * r0[j + n] + wy[2] * r0[j + 2 * n] + wy[3] * r0[j + 3 * n];
+    }
+  }
+}
+
+void sampleWarped(const cv::Mat& image,
+                  const Eigen::Vector2d& centre,
+                  const Eigen::Matrix2d& warp,
+                  int n,
+                  float* out) {
+  const double half = 0.5 * (n - 1);
+  const uchar* data = image.data;
+  const size_t step = image.step[0];
+  for (int i = 0; i < n; ++i) {
+    const double dy = i - half;
+    for (int j = 0; j < n; ++j) {
+      const double dx = j - half;
+      const double x = centre.x() + warp(0, 0) * dx + warp(0, 1) * dy;
+      const double y = centre.y() + warp(1, 0) * dx + warp(1, 1) * dy;
+      const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);  // x, y >= 1
+      float wx[4], wy[4];
+      cubicWeights(static_cast<float>(x - x0), wx);
+      cubicWeights(static_cast<float>(y - y0), wy);
+      const uchar* base = data + (y0 - 1) * step + (x0 - 1);
+      float v = 0.0f;
+      for (int r = 0; r < 4; ++r) {
+        const uchar* row = base + r * step;
+        v += wy[r] * (wx[0] * row[0] + wx[1] * row[1] + wx[2] * row[2] + wx[3] * row[3]);
+      }
+      out[i * n + j] = v;
+    }
+  }
+}
+
+}  // namespace
+
+bool gridFits(const cv::Mat& image,
+              const Eigen::Vector2d& centre,
+              const Eigen::Matrix2d& warp,
+              int n) {
+  if (n < 1 || n > kMaxGrid || image.empty()) return false;
+  const double half = 0.5 * (n - 1);
+  // the grid is a parallelogram: its four corners bound every sample
+  const double max_x = image.cols - 2.0, max_y = image.rows - 2.0;
+  for (int c = 0; c < 4; ++c) {
+    const Eigen::Vector2d d((c & 1) ? half : -half, (c & 2) ? half : -half);
+    const Eigen::Vector2d p = centre + warp * d;
+    if (!(p.x() >= 1.0 && p.y() >= 1.0 && p.x() < max_x && p.y() < max_y)) return false;
+  }
+  return true;
+}
+
+bool sampleGrid(const cv::Mat& image,
+                const Eigen::Vector2d& centre,
+                const Eigen::Matrix2d& warp,
+                int n,
+                float* out) {
+  if (!gridFits(image, centre, warp, n)) return false;
+  const double half = 0.5 * (n - 1);
+  if (warp == Eigen::Matrix2d::Identity()) {
+    sampleTranslated(image, centre.x() - half, centre.y() - half, n, out);
+  } else {
+    sampleWarped(image, centre, warp, n, out);
+  }
+  return true;
+}
+
+}  // namespace rvio::estimator::vision::detail
