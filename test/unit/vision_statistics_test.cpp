@@ -29,7 +29,7 @@ TEST(VisionStatistics, EstablishedFeatureToleratesTwoFailures) {
   EXPECT_FALSE(s.isGood());
   EXPECT_EQ(s.trackedCount(), 150);
   EXPECT_EQ(s.totalCount(), 153);
-  // relaxed bounds (the manager's 1.1x scaling when few features remain) keep it
+  // looser bounds keep it
   EXPECT_TRUE(s.isGood(0.9 / 1.21, 0.8 / 1.21));
 }
 

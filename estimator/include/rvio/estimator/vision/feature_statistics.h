@@ -36,7 +36,8 @@ class FeatureStatistics {
   TrackStatus lastStatus() const { return last_; }
 
   /// ROVIO's isGoodFeature with trackingUpperBound / trackingLowerBound (config 0.9 / 0.8). The
-  /// manager scales both by 1.1, 1.21, ... when too few features are tracked or free.
+  /// removal (feature_management.h) scales both by 1.1, 1.21, ... (stricter) for untracked
+  /// features when too few slots are tracked or free.
   bool isGood(double upper = 0.9, double lower = 0.8) const;
 
  private:
