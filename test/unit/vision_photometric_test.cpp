@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
 
 #include "rvio/estimator/vision/feature_detector.h"
@@ -188,4 +189,24 @@ TEST(VisionPhotometric, DiscriminativenessRejectsRepetitiveTexture) {
                                                c + Eigen::Vector2d(0, 5),
                                                c - Eigen::Vector2d(0, 5)};
   EXPECT_FALSE(isDiscriminative(pyr, p, c, kIdentity, probes, 1, 2));
+}
+
+TEST(VisionAlignment, SeedsSpanTheLongAxesOfTheUncertainty) {
+  const Eigen::Vector2d c(100, 50);
+  // 2-sigma: 6 px and 4 px: one seed is enough
+  EXPECT_EQ(alignmentSeeds(c, Eigen::Vector2d(9, 4).asDiagonal()).size(), 1u);
+  // 2-sigma 30 px along x only: 3 seeds at -30, 0, +30 on x
+  const auto line = alignmentSeeds(c, Eigen::Vector2d(225, 4).asDiagonal());
+  ASSERT_EQ(line.size(), 3u);
+  EXPECT_EQ(line[0], c);
+  EXPECT_NEAR(std::abs((line[1] - c).x()), 30.0, 1e-9);
+  EXPECT_NEAR((line[1] + line[2] - 2 * c).norm(), 0.0, 1e-9);
+  // both axes wide, rotated 45 deg: a 3x3 grid, 2 per axis, centre first
+  const Eigen::Matrix2d r = Eigen::Rotation2Dd(M_PI / 4).toRotationMatrix();
+  const auto grid = alignmentSeeds(c, r * Eigen::Vector2d(400, 100).asDiagonal() * r.transpose());
+  ASSERT_EQ(grid.size(), 9u);
+  double max_dist = 0;
+  for (const auto& s : grid) max_dist = std::max(max_dist, (s - c).norm());
+  EXPECT_NEAR(max_dist, std::hypot(40.0, 20.0), 1e-9);
+  EXPECT_EQ(alignmentSeeds(c, Eigen::Matrix2d::Constant(NAN)).size(), 1u);
 }

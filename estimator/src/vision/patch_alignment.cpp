@@ -1,5 +1,6 @@
 #include "rvio/estimator/vision/patch_alignment.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 
@@ -42,6 +43,30 @@ AlignmentResult alignPatch(const ImagePyramid& current,
   result.reduction = reducePhotometric(current, reference, result.pixel, warp, options.photometric);
   result.converged = result.reduction.valid;
   return result;
+}
+
+std::vector<Eigen::Vector2d> alignmentSeeds(const Eigen::Vector2d& pixel,
+                                            const Eigen::Matrix2d& pixel_covariance,
+                                            const SeedOptions& options) {
+  std::vector<Eigen::Vector2d> seeds{pixel};
+  const Eigen::Matrix2d cov = 0.5 * (pixel_covariance + pixel_covariance.transpose());
+  const int n = options.max_uni_sample;
+  if (!cov.allFinite() || !pixel.allFinite() || n < 1) return seeds;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  Eigen::Vector2d step[2];
+  int count[2];
+  for (int k = 0; k < 2; ++k) {
+    const double a = options.sigma_factor * std::sqrt(std::max(eig.eigenvalues()(k), 0.0));
+    const bool wide = a > options.convergence_range_px;
+    step[k] = wide ? Eigen::Vector2d(eig.eigenvectors().col(k) * (a / n)) : Eigen::Vector2d::Zero();
+    count[k] = wide ? n : 0;
+  }
+  for (int i = -count[0]; i <= count[0]; ++i) {
+    for (int j = -count[1]; j <= count[1]; ++j) {
+      if (i != 0 || j != 0) seeds.push_back(pixel + i * step[0] + j * step[1]);
+    }
+  }
+  return seeds;
 }
 
 }  // namespace rvio::estimator::vision

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "rvio/estimator/vision/photometric.h"
 
@@ -29,5 +30,20 @@ AlignmentResult alignPatch(const ImagePyramid& current,
                            const Eigen::Vector2d& pixel0,
                            const Eigen::Matrix2d& warp,
                            const AlignmentOptions& options = {});
+
+struct SeedOptions {
+  double convergence_range_px = 10.0;  ///< alignConvergencePixelRange: one seed covers this
+  int max_uni_sample = 1;              ///< alignMaxUniSample n: up to (2n+1)^2 seeds
+  double sigma_factor = 2.0;           ///< the ellipse used is sigma_factor sigma
+};
+
+/// Linearisation seeds for a feature whose predicted pixel is uncertain (ROVIO's multi-seed
+/// update). With the 2-sigma ellipse of `pixel_covariance` (semi-axes a_k along eigenvectors e_k),
+/// an axis with a_k > convergence_range_px gets the offsets (i / n) a_k e_k, i = -n..n; a shorter
+/// axis only 0. Returns the grid of combined offsets added to `pixel`, the centre first; just the
+/// centre when both axes are short or the covariance is not finite.
+std::vector<Eigen::Vector2d> alignmentSeeds(const Eigen::Vector2d& pixel,
+                                            const Eigen::Matrix2d& pixel_covariance,
+                                            const SeedOptions& options = {});
 
 }  // namespace rvio::estimator::vision
