@@ -6,5 +6,9 @@
 namespace rvio::scenes {
 
 SceneXml flatScene(const SceneSpec& spec);
+SceneXml forestScene(const SceneSpec& spec);
+SceneXml indoorScene(const SceneSpec& spec);
+SceneXml fogRoomsScene(const SceneSpec& spec);
+SceneXml fieldScene(const SceneSpec& spec);
 
 }  // namespace rvio::scenes

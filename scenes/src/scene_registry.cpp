@@ -10,7 +10,8 @@ namespace {
 std::map<std::string, SceneGenerator>& registry() {
   // the built-in generators; registerScene() adds more at run time
   static std::map<std::string, SceneGenerator> generators = {
-      {"flat", &flatScene},
+      {"flat", &flatScene},     {"forest", &forestScene}, {"indoor", &indoorScene},
+      {"fog_rooms", &fogRoomsScene}, {"field", &fieldScene},
   };
   return generators;
 }
