@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "rvio/sim/scene_lighting.h"
+
 namespace rvio::sim {
 
 SensorMounts::SensorMounts() {
@@ -100,7 +102,10 @@ QuadrotorXml quadrotorXml(const QuadrotorParams& p, const SensorMounts& mounts) 
     << "  <site name=\"radar0\" pos=\"" << vec(mounts.radar0.p_BS_B) << "\" quat=\""
     << quatWxyz(mounts.radar0.q_BS) << "\" size=\"0.01\" group=\"3\"/>\n"
     << "  <camera name=\"cam0\" pos=\"" << vec(mounts.cam0.p_BS_B) << "\" quat=\""
-    << quatWxyz(q_B_mjcam) << "\" fovy=\"" << mounts.cam0_fovy_deg << "\"/>\n"
+    << quatWxyz(q_B_mjcam) << "\" fovy=\"" << mounts.cam0_fovy_deg << "\"/>\n";
+  // the onboard spotlight at the camera, along its optical axis (off unless a scenario asks)
+  const Eigen::Vector3d axis_B = mounts.cam0.q_BS * Eigen::Vector3d::UnitZ();
+  b << "  " << onboardLightXml(mounts.cam0.p_BS_B.data(), axis_B.data()) << "\n"
     << "</body>\n";
 
   std::ostringstream a;
