@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "rvio/sensors/radar_geometry.h"
 
@@ -173,6 +174,39 @@ std::vector<RadarModel::Target> RadarModel::mergeCells(std::vector<Return>& retu
   return targets;
 }
 
+std::vector<RadarModel::Target> RadarModel::keepPeaks(const std::vector<Target>& targets) const {
+  // targets are sorted by (range bin, Doppler bin): index the cells
+  std::unordered_map<uint64_t, std::pair<size_t, size_t>> cells;
+  auto key = [](long rb, long db) {
+    return (static_cast<uint64_t>(rb) << 32) ^ static_cast<uint32_t>(db);
+  };
+  for (size_t k = 0; k < targets.size(); ++k) {
+    auto [it, fresh] = cells.try_emplace(key(targets[k].range_bin, targets[k].doppler_bin), k, k);
+    it->second.second = k + 1;
+  }
+  std::vector<Target> peaks;
+  for (size_t k = 0; k < targets.size(); ++k) {
+    const Target& t = targets[k];
+    const Eigen::Vector3d mu = t.weighted_mu.normalized();
+    const double az = azimuth(mu), el = elevation(mu);
+    bool is_peak = true;
+    for (long dr = -1; dr <= 1 && is_peak; ++dr) {
+      for (long dd = -1; dd <= 1 && is_peak; ++dd) {
+        if (dr == 0 && dd == 0) continue;
+        const auto it = cells.find(key(t.range_bin + dr, t.doppler_bin + dd));
+        if (it == cells.end()) continue;
+        for (size_t j = it->second.first; j < it->second.second && is_peak; ++j) {
+          if (targets[j].snr <= t.snr) continue;
+          const Eigen::Vector3d other = targets[j].weighted_mu.normalized();
+          is_peak = std::abs(azimuth(other) - az) >= res_az_ || std::abs(elevation(other) - el) >= res_el_;
+        }
+      }
+    }
+    if (is_peak) peaks.push_back(t);
+  }
+  return peaks;
+}
+
 bool RadarModel::measure(const Target& target, uint64_t scan_index, uint32_t draw,
                          RadarPoint& out) const {
   // noise keyed by (scan, cell, target in cell): a change elsewhere in the scene leaves it alone
@@ -255,8 +289,10 @@ RadarScan RadarModel::scan(TimeNs frame_start_ns, uint64_t scan_index, const Bod
 
   std::vector<Return> returns;
   collectReturns(origin_I, R_IR, v_R, world, returns, stats);
-  const std::vector<Target> targets = mergeCells(returns);
+  std::vector<Target> targets = mergeCells(returns);
   stats.targets = static_cast<int>(targets.size());
+  if (params_.peak_grouping) targets = keepPeaks(targets);
+  stats.peaks = static_cast<int>(targets.size());
 
   RadarScan scan;
   scan.t_ns = frame_start_ns;

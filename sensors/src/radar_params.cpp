@@ -90,6 +90,7 @@ void RadarParams::read(config::MapReader& r) {
   for (const DoubleKey& k : kDoubleKeys) r.optional(k.key, this->*k.member, within<double>(k.bounds));
   for (const IntKey& k : kIntKeys) r.optional(k.key, this->*k.member, within<int>(k.bounds));
   r.optional("multipath_ghosts", multipath_ghosts);
+  r.optional("peak_grouping", peak_grouping);
   const auto [key, problem] = crossKeyProblem(*this);
   if (!key.empty()) r.fail(key, problem);
 }
@@ -117,6 +118,7 @@ std::string RadarParams::toYaml(int indent) const {
   for (const DoubleKey& k : kDoubleKeys) o << pad << k.key << ": " << this->*k.member << "\n";
   for (const IntKey& k : kIntKeys) o << pad << k.key << ": " << this->*k.member << "\n";
   o << pad << "multipath_ghosts: " << (multipath_ghosts ? "true" : "false") << "\n";
+  o << pad << "peak_grouping: " << (peak_grouping ? "true" : "false") << "\n";
   return o.str();
 }
 

@@ -63,6 +63,7 @@ void expectWallDoppler(double speed, double expected_boresight) {
   motion.v_IB_I = {speed, 0, 0};
   RadarParams many = params;
   many.max_points = 100000;
+  many.peak_grouping = false;  // every range ring of the wall
   const RadarScan scan = scanOnce(many, world, motion);
   ASSERT_GT(scan.points.size(), 10u);
   bool saw_boresight = false;
@@ -93,6 +94,7 @@ TEST(RadarModel, TranslationTowardWallAt5mpsWrapsTo2p99) {
 TEST(RadarModel, RotationOnlyGivesLeverArmRadialSpeeds) {
   RadarParams params = quietParams();
   params.max_points = 100000;
+  params.peak_grouping = false;  // every Doppler band
   SensorExtrinsics T_BR;
   T_BR.q_BS = Eigen::AngleAxisd(30 * kDeg, Eigen::Vector3d::UnitZ()) *
               Eigen::AngleAxisd(-10 * kDeg, Eigen::Vector3d::UnitY());
@@ -129,7 +131,9 @@ TEST(RadarModel, RotationOnlyGivesLeverArmRadialSpeeds) {
 TEST(RadarModel, NothingOutsideFieldOfViewOrBeyondMaxRange) {
   RadarParams params;  // default noise: bearings near the FoV edge get pushed across it
   params.max_points = 100000;
+  params.peak_grouping = false;
   params.false_alarms_per_scan = 20.0;
+  params.snr_at_1m_db = 70.0;  // strong returns up to the FoV edge and the maximum range
   const RadarModel model(params, {}, 3);
   const double half_az = 0.5 * params.fov_az_deg * kDeg, half_el = 0.5 * params.fov_el_deg * kDeg;
   for (double radius : {12.0, 19.95, 20.05, 30.0}) {
@@ -252,6 +256,32 @@ TEST(RadarModel, ReturnsWithinResolutionMergeWithSnrWeightedBearing) {
   EXPECT_EQ(scanOnce(params, apart).points.size(), 2u);
 }
 
+TEST(RadarModel, PeakGroupingKeepsLocalMaximaOnly) {
+  RadarParams params = quietParams();
+  params.max_points = 100000;
+  AnalyticRayCaster world;
+  world.addPlane(wallAtX(6.0));
+  RadarScanStats with_stats, without_stats;
+  const RadarScan grouped = RadarModel(params, {}, 1).scan(0, 0, {}, world, &with_stats);
+  params.peak_grouping = false;
+  const RadarScan all = RadarModel(params, {}, 1).scan(0, 0, {}, world, &without_stats);
+  EXPECT_EQ(with_stats.targets, without_stats.targets);
+  EXPECT_LT(with_stats.peaks, without_stats.peaks / 3);
+  EXPECT_LT(grouped.points.size(), all.points.size() / 3);
+  // the strongest return of the wall (straight ahead, nearest) is a peak and survives
+  ASSERT_FALSE(grouped.points.empty());
+  EXPECT_EQ(grouped.points[0].snr_db, all.points[0].snr_db);
+  EXPECT_EQ(grouped.points[0].p_R, all.points[0].p_R);
+  // two patches at ranges one bin apart in the same direction: only the stronger stays
+  AnalyticRayCaster pair;
+  pair.addPlane(patchFacingOrigin(5.0, 0.0, 0.0, 0.3, 1.0));
+  pair.addPlane(patchFacingOrigin(5.0 + params.range_resolution_m, 0.4 * kDeg, 0.0, 0.6, 0.2));
+  params.peak_grouping = true;
+  const RadarScan two = RadarModel(params, {}, 1).scan(0, 0, {}, pair);
+  ASSERT_EQ(two.points.size(), 1u);
+  EXPECT_NEAR(two.points[0].p_R.norm(), std::lround(5.0 / params.range_resolution_m) * params.range_resolution_m, 1e-9);
+}
+
 TEST(RadarModel, CapKeepsTheStrongestPoints) {
   RadarParams params;
   params.max_points = 100000;
@@ -288,6 +318,7 @@ TEST(RadarModel, FalseAlarmsHaveTheConfiguredRateAndStayInside) {
 TEST(RadarModel, MultipathGhostAppearsAtThePathLength) {
   RadarParams params = quietParams();
   params.max_points = 100000;
+  params.peak_grouping = false;  // the ghost's rings are as strong as each other
   AnalyticRayCaster world;
   world.addPlane(wallAtX(5.0));
   world.addPlane(wallAtX(-3.0));  // behind the radar: only a bounce reaches it

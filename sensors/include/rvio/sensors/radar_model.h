@@ -10,11 +10,13 @@
 //  4. per range–Doppler cell, returns closer than the angular resolution (|Δaz| < az_res and
 //     |Δel| < el_res, greedy from the strongest) merge into one target: SNRs add, the bearing is
 //     the SNR-weighted mean;
-//  5. per target: SNR fluctuation (log-normal), threshold; bearing noise in sine space,
+//  5. peak grouping (option, on by default): a target is dropped when a target of a neighbouring
+//     range or Doppler bin (±1 each) within the angular resolution has a higher SNR;
+//  6. per target: SNR fluctuation (log-normal), threshold; bearing noise in sine space,
 //     σ = bearing_noise_scale · sin(resolution) / √(2 SNR), then snapped to the angle-FFT grid
 //     (bins centred on multiples of 2/angle_fft_bins); targets outside the FoV after that dropped;
-//  6. optional false alarms (Poisson) and specular single-bounce multipath ghosts;
-//  7. the `max_points` strongest are kept, sorted by decreasing SNR.
+//  7. optional false alarms (Poisson) and specular single-bounce multipath ghosts;
+//  8. the `max_points` strongest are kept, sorted by decreasing SNR.
 // Reported point: p_R = r_bin · μ_grid, v_r = Doppler bin, snr_db. Fog and light play no part.
 // Noise is drawn from RandomStream(seed, name + ".*") indexed by the scan index: same seed and
 // inputs give the same bits.
@@ -46,6 +48,7 @@ struct RadarScanStats {
   int rays = 0;          ///< rays cast
   int returns = 0;       ///< hits inside [min_range, max_range] with SNR > 0
   int targets = 0;       ///< after merging within range–Doppler cells
+  int peaks = 0;         ///< after peak grouping
   int detections = 0;    ///< above threshold and inside the FoV after bearing noise
   int false_alarms = 0;
   int ghosts = 0;        ///< ghost returns (before merging)
@@ -82,6 +85,7 @@ class RadarModel {
   bool makeReturn(double range, const Eigen::Vector3d& mu_R, double v_r, double snr_lin,
                   int ray, Return& out) const;
   std::vector<Target> mergeCells(std::vector<Return>& returns) const;
+  std::vector<Target> keepPeaks(const std::vector<Target>& targets) const;
   bool measure(const Target& target, uint64_t scan_index, uint32_t draw, RadarPoint& out) const;
   void addFalseAlarms(uint64_t scan_index, std::vector<RadarPoint>& points,
                       RadarScanStats& stats) const;

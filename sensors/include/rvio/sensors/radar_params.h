@@ -10,9 +10,9 @@
 //     az_resolution_deg: 29       el_resolution_deg: 29
 //     fov_az_deg: 120             fov_el_deg: 120         (full angles: ±60°)
 //     angle_fft_bins: 64          rays_per_bin: 2
-//     snr_at_1m_db: 68            snr_threshold_db: 12    gain_at_fov_edge_db: -6
+//     snr_at_1m_db: 55            snr_threshold_db: 12    gain_at_fov_edge_db: -6
 //     snr_fluctuation_db: 1.0     bearing_noise_scale: 1.0
-//     max_points: 100             false_alarms_per_scan: 0
+//     max_points: 100             false_alarms_per_scan: 0    peak_grouping: true
 //     multipath_ghosts: false     ghost_loss_db: 10
 #pragma once
 
@@ -41,7 +41,7 @@ struct RadarParams {
 
   /// SNR of a reflectivity-1 surface at 1 m, normal incidence, on boresight, filling one angle
   /// bin. SNR = snr_at_1m · ρ · cos(incidence) · G(az, el) / r⁴ (r in m).
-  double snr_at_1m_db = 68.0;
+  double snr_at_1m_db = 55.0;
   double snr_threshold_db = 12.0;  ///< detection threshold (CFAR stand-in)
   /// Two-way antenna gain at the FoV edge relative to boresight; Gaussian beam per axis in between.
   double gain_at_fov_edge_db = -6.0;
@@ -49,6 +49,9 @@ struct RadarParams {
   double bearing_noise_scale = 1.0;  ///< σ_sine = scale · sin(resolution) / √(2 SNR); 0: none
 
   int max_points = 100;  ///< cap per frame (the strongest are kept)
+  /// Keep only targets that are local SNR maxima over the neighbouring range and Doppler bins
+  /// (TI's peak grouping): an extended surface gives a point per peak, not one per range bin.
+  bool peak_grouping = true;
   double false_alarms_per_scan = 0.0;  ///< Poisson mean of noise detections per frame
   bool multipath_ghosts = false;       ///< specular single-bounce ghosts
   double ghost_loss_db = 10.0;         ///< extra loss of a ghost path
