@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
   std::printf("bench_radar: %d scans per scene, default radar parameters (64 angle bins, "
               "2 rays per bin and axis), Release build\n", scans);
   Case forest{"forest", {"forest", 1, {}}, {-40, 0.3, 1.5}, {40, 0.3, 1.5}, 3.0};
-  Case indoor{"indoor", {"indoor", 1, {}}, {0.5, 0.5, 1.5}, {12, 0.5, 1.5}, 2.0};
+  Case indoor{"indoor", {"indoor", 1, {}}, {1.0, 3.0, 1.5}, {40.0, 3.0, 1.5}, 2.0};  // through the doors
   Case field{"field", {"field", 1, {}}, {-100, 0, 3.0}, {100, 0, 3.0}, 11.0};
   for (const Case& c : {forest, indoor, field}) run(c, scans);
   return 0;
