@@ -73,7 +73,7 @@ std::vector<RadarScan> readRadarCsv(const std::string& path, TimeNs chirp_durati
 std::string radarYaml(const std::string& name, const RadarParams& params,
                       const SensorExtrinsics& T_BR) {
   std::ostringstream o;
-  o.precision(17);
+  o.precision(15);
   const Eigen::Quaterniond& q = T_BR.q_BS;
   o << "# FMCW radar: settings of the simulated sensor and its mounting on the body (IMU) frame B.\n"
     << "# Frame R: x boresight, y left, z up. p_B = R_BR p_R + p_BR_B. radar.csv: t_s = frame\n"

@@ -1,5 +1,7 @@
 #include "rvio/sensors/radar_params.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -84,6 +86,16 @@ std::pair<std::string, std::string> crossKeyProblem(const RadarParams& p) {
   return {"", ""};
 }
 
+// the shortest decimal that reads back to the same double (0.078, not 0.078000000000000003)
+std::string shortestDecimal(double x) {
+  char buf[32];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    if (std::strtod(buf, nullptr) == x) break;
+  }
+  return buf;
+}
+
 }  // namespace
 
 void RadarParams::read(config::MapReader& r) {
@@ -111,14 +123,24 @@ void RadarParams::validate() const {
   if (!key.empty()) throw std::invalid_argument("radar parameter '" + key + "' " + problem);
 }
 
+void RadarParams::write(YAML::Emitter& out) const {
+  for (const DoubleKey& k : kDoubleKeys) {
+    out << YAML::Key << k.key << YAML::Value << shortestDecimal(this->*k.member);
+  }
+  for (const IntKey& k : kIntKeys) out << YAML::Key << k.key << YAML::Value << this->*k.member;
+  out << YAML::Key << "multipath_ghosts" << YAML::Value << multipath_ghosts;
+  out << YAML::Key << "peak_grouping" << YAML::Value << peak_grouping;
+}
+
 std::string RadarParams::toYaml(int indent) const {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  write(e);
+  e << YAML::EndMap;
   const std::string pad(static_cast<size_t>(indent), ' ');
+  std::istringstream lines(e.c_str());
   std::ostringstream o;
-  o.precision(17);
-  for (const DoubleKey& k : kDoubleKeys) o << pad << k.key << ": " << this->*k.member << "\n";
-  for (const IntKey& k : kIntKeys) o << pad << k.key << ": " << this->*k.member << "\n";
-  o << pad << "multipath_ghosts: " << (multipath_ghosts ? "true" : "false") << "\n";
-  o << pad << "peak_grouping: " << (peak_grouping ? "true" : "false") << "\n";
+  for (std::string line; std::getline(lines, line);) o << pad << line << "\n";
   return o.str();
 }
 

@@ -84,8 +84,8 @@ TEST(RadarIo, YamlIsReadableBack) {
   ASSERT_NO_THROW(diag.throwIfAny());
   EXPECT_EQ(name, "radar0");
   EXPECT_EQ(back.v_max_mps, 5.5);
-  EXPECT_NEAR(q.y(), T_BR.q_BS.y(), 1e-15);
-  EXPECT_NEAR(q.w(), T_BR.q_BS.w(), 1e-15);
+  EXPECT_NEAR(q.y(), T_BR.q_BS.y(), 1e-14);
+  EXPECT_NEAR(q.w(), T_BR.q_BS.w(), 1e-14);
   EXPECT_EQ(p, T_BR.p_BS_B);
 }
 

@@ -16,6 +16,8 @@
 //     multipath_ghosts: false     ghost_loss_db: 10
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 
 #include "rvio/config/yaml_config.h"
@@ -62,6 +64,8 @@ struct RadarParams {
   /// Checks the relations between keys (also done by read()); throws std::invalid_argument
   /// naming the key when a value is impossible.
   void validate() const;
+  /// Writes every key and its value into the current map of `out`.
+  void write(YAML::Emitter& out) const;
   /// The same keys as YAML text (a flat map, indented by `indent` spaces), readable by read().
   std::string toYaml(int indent = 0) const;
 
