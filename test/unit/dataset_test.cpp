@@ -1,0 +1,284 @@
+// Dataset folders: round trip of every file type (bit-exact numbers, images, calibration), replay
+// order, and a clear error naming file and line for each kind of bad dataset.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <regex>
+
+#include "rvio/sim/dataset.h"
+
+namespace rvio::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Collector : MessageSink {
+  std::vector<ImuSample> imu;
+  std::vector<Image> images;
+  std::vector<RadarScan> scans;
+  std::string order;
+  void onImu(const ImuSample& m) override { imu.push_back(m); order += 'i'; }
+  void onImage(const Image& m) override { images.push_back(m); order += 'c'; }
+  void onRadar(const RadarScan& m) override { scans.push_back(m); order += 'r'; }
+};
+
+DatasetCalibration calibration() {
+  DatasetCalibration c;
+  PinholeIntrinsics k;
+  k.width = 16;
+  k.height = 12;
+  k.fx = 8.25;
+  k.fy = 8.5;
+  k.cx = 7.5;
+  k.cy = 5.5;
+  c.camera = k;
+  c.T_BC.q_BS = Eigen::Quaterniond(0.5, -0.5, 0.5, -0.5);
+  c.T_BC.p_BS_B = {0.1, 0.02, -0.03};
+  sensors::RadarParams radar;
+  radar.chirp_duration_ms = 20.0;
+  c.radar = radar;
+  c.T_BR.q_BS = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
+  c.T_BR.p_BS_B = {0.05, 0, 0.01};
+  c.imu.gyroscope_noise_density = 1.25e-4;
+  return c;
+}
+
+// 100 ms of IMU at 200 Hz, images at 0, 50 ms, radar frames with one empty scan.
+void writeSmallDataset(const std::string& dir, std::vector<ImuSample>* imu_out = nullptr) {
+  DatasetInfo info;
+  info.name = "small";
+  info.seed = 7;
+  info.drift_variant = "return_to_start";
+  info.length_m = 1.0 / 3.0;
+  DatasetWriter w(dir, info, calibration());
+  for (int k = 0; k <= 20; ++k) {
+    ImuSample s;
+    s.t_ns = k * 5'000'000;
+    s.acc_B = {0.1 / 3 + k, -9.81 * std::sqrt(2.0), 1e-17};
+    s.gyr_B = {std::acos(-1.0) / 7, -1.0 / 3, 3e300};
+    if (imu_out) imu_out->push_back(s);
+    w.onImu(s);
+    if (k % 10 == 0) {
+      Image img;
+      img.t_ns = s.t_ns;
+      img.gray = cv::Mat(12, 16, CV_8UC1);
+      for (int i = 0; i < img.gray.total(); ++i) img.gray.data[i] = static_cast<uint8_t>(i * 7 + k);
+      w.onImage(img);
+    }
+    if (k % 4 == 2) {  // mid-chirp on this IMU stamp: frame start 10 ms earlier
+      RadarScan scan;
+      scan.t_ns = s.t_ns - 10'000'000;
+      scan.chirp_duration_ns = 20'000'000;
+      if (k != 6) {
+        for (int p = 0; p < 3; ++p) {
+          RadarPoint pt;
+          pt.p_R = {1.0 / (p + 3), p * 0.1, -0.2};
+          pt.v_r = -std::sqrt(p + 2.0);
+          pt.snr_db = 20.0 / 3;
+          scan.points.push_back(pt);
+        }
+      }
+      w.onRadar(scan);
+    }
+    GroundTruthState g;
+    g.t_ns = s.t_ns;
+    g.p_IB_I = {k * 0.01, 1.0 / 3, 2};
+    g.q_IB = Eigen::Quaterniond(Eigen::AngleAxisd(k * 0.01, Eigen::Vector3d::UnitZ()));
+    g.v_I = {2, 0, 0};
+    g.b_a = {1e-3, 0, 0};
+    w.addGroundTruth(g);
+  }
+  w.finish();
+  EXPECT_GT(w.bytesWritten(), 1000u);
+}
+
+std::string freshDir(const std::string& name) {
+  const std::string dir = std::string(RVIO_TEST_TMP_DIR) + "/dataset_test/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(Dataset, RoundTripIsBitExact) {
+  const std::string dir = freshDir("roundtrip");
+  std::vector<ImuSample> imu;
+  writeSmallDataset(dir, &imu);
+  const DatasetReader reader(dir);
+  EXPECT_EQ(reader.info().name, "small");
+  EXPECT_EQ(reader.info().seed, 7u);
+  EXPECT_EQ(reader.info().drift_variant, "return_to_start");
+  EXPECT_EQ(*reader.info().length_m, 1.0 / 3.0);
+  const DatasetCalibration c = calibration(), r = reader.calibration();
+  EXPECT_EQ(r.camera->width, 16);
+  EXPECT_EQ(r.camera->fx, 8.25);
+  EXPECT_EQ(r.camera->cy, 5.5);
+  EXPECT_LT((r.T_BC.p_BS_B - c.T_BC.p_BS_B).norm(), 1e-15);
+  EXPECT_LT(r.T_BC.q_BS.angularDistance(c.T_BC.q_BS), 1e-12);
+  EXPECT_LT(r.T_BR.q_BS.angularDistance(c.T_BR.q_BS), 1e-12);
+  EXPECT_EQ(r.T_BR.p_BS_B, c.T_BR.p_BS_B);
+  EXPECT_EQ(r.radar->chirp_duration_ms, 20.0);
+  EXPECT_EQ(r.imu.gyroscope_noise_density, 1.25e-4);
+  ASSERT_EQ(reader.groundTruth().size(), 21u);
+  EXPECT_EQ(reader.groundTruth()[3].p_IB_I.y(), 1.0 / 3);
+  EXPECT_EQ(reader.groundTruth()[3].b_a.x(), 1e-3);
+
+  Collector got;
+  reader.play(got);
+  ASSERT_EQ(got.imu.size(), imu.size());
+  for (size_t i = 0; i < imu.size(); ++i) {
+    EXPECT_EQ(got.imu[i].t_ns, imu[i].t_ns);
+    EXPECT_EQ(got.imu[i].acc_B, imu[i].acc_B);  // bit for bit
+    EXPECT_EQ(got.imu[i].gyr_B, imu[i].gyr_B);
+  }
+  ASSERT_EQ(got.images.size(), 3u);
+  EXPECT_EQ(got.images[1].gray.at<uint8_t>(1, 2), static_cast<uint8_t>(18 * 7 + 10));
+  ASSERT_EQ(got.scans.size(), 5u);
+  EXPECT_TRUE(got.scans[1].points.empty());  // the empty scan survives
+  EXPECT_EQ(got.scans[0].points[1].v_r, -std::sqrt(3.0));
+  EXPECT_EQ(got.scans[0].midChirpNs(), 10'000'000);
+  // arrival order: image and radar after the IMU sample of the same time
+  EXPECT_EQ(got.order.substr(0, 6), "iciiri");
+}
+
+// Copies the good dataset, applies `mutate`, and expects a DatasetError whose message matches.
+void expectError(const std::string& name, const std::function<void(const std::string&)>& mutate,
+                 const std::string& pattern) {
+  const std::string dir = freshDir(name);
+  writeSmallDataset(dir);
+  mutate(dir);
+  try {
+    const DatasetReader reader(dir);
+    Collector sink;
+    reader.play(sink);
+    ADD_FAILURE() << name << ": no error";
+  } catch (const DatasetError& e) {
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex(pattern))) << name << ": " << e.what();
+  }
+}
+
+void replaceLine(const std::string& path, int line_no, const std::string& text) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  lines.at(line_no - 1) = text;
+  std::ofstream out(path);
+  for (const auto& l : lines) out << l << "\n";
+}
+
+std::string lineOf(const std::string& path, int line_no) {
+  std::ifstream in(path);
+  std::string l;
+  for (int i = 0; i < line_no; ++i) std::getline(in, l);
+  return l;
+}
+
+TEST(Dataset, MissingFolderAndFiles) {
+  EXPECT_THROW(DatasetReader("/nonexistent/dataset"), DatasetError);
+  expectError("no_imu", [](const std::string& d) { fs::remove(d + "/imu0/data.csv"); },
+              "imu0/data.csv: missing");
+  expectError("no_camchain", [](const std::string& d) { fs::remove(d + "/cam0/camchain.yaml"); },
+              "cam0/camchain.yaml: missing");
+  expectError("no_png", [](const std::string& d) { fs::remove(d + "/cam0/data/50000000.png"); },
+              "cam0/data.csv:3: image .*50000000.png is missing");
+}
+
+TEST(Dataset, UnsortedAndDuplicateStamps) {
+  expectError("imu_dup", [](const std::string& d) {
+    const std::string f = d + "/imu0/data.csv";
+    replaceLine(f, 4, lineOf(f, 3));
+  }, "imu0/data.csv:4: duplicate timestamp 5000000");
+  expectError("imu_unsorted", [](const std::string& d) {
+    const std::string f = d + "/imu0/data.csv";
+    const std::string a = lineOf(f, 5), b = lineOf(f, 6);
+    replaceLine(f, 5, b);
+    replaceLine(f, 6, a);
+  }, "imu0/data.csv:6: .*earlier .*sorted");
+  expectError("radar_unsorted", [](const std::string& d) {
+    replaceLine(d + "/radar0/data.csv", 2, "30000000,1,0,0,0,10");
+  }, "radar0/data.csv:3: .*earlier");
+  expectError("cam_dup", [](const std::string& d) {
+    replaceLine(d + "/cam0/data.csv", 3, "0,50000000.png");
+  }, "cam0/data.csv:3: duplicate");
+}
+
+TEST(Dataset, MalformedRows) {
+  expectError("imu_text", [](const std::string& d) {
+    replaceLine(d + "/imu0/data.csv", 3, "5000000,1,2,x,4,5,6");
+  }, "imu0/data.csv:3: column 'w_z': 'x' is not a finite number");
+  expectError("imu_fields", [](const std::string& d) {
+    replaceLine(d + "/imu0/data.csv", 7, "25000000,1,2,3");
+  }, "imu0/data.csv:7: expected 7 comma-separated fields, got 4");
+  expectError("imu_stamp", [](const std::string& d) {
+    replaceLine(d + "/imu0/data.csv", 2, "0.5,1,2,3,4,5,6");
+  }, "imu0/data.csv:2: timestamp '0.5' is not a non-negative integer");
+  expectError("gt_nan", [](const std::string& d) {
+    const std::string f = d + "/state_groundtruth_estimate0/data.csv";
+    std::string l = lineOf(f, 2);
+    replaceLine(f, 2, l.substr(0, l.find(',')) + ",nan" + l.substr(l.find(',', l.find(',') + 1)));
+  }, "state_groundtruth_estimate0/data.csv:2: .*not a finite number");
+  expectError("no_header", [](const std::string& d) {
+    replaceLine(d + "/radar0/data.csv", 1, "1,2,3,4,5,6");
+  }, "radar0/data.csv:1: expected a header");
+  expectError("empty_row", [](const std::string& d) { replaceLine(d + "/cam0/data.csv", 2, ""); },
+              "cam0/data.csv:2: empty row");
+  expectError("radar_mixed_empty", [](const std::string& d) {
+    std::ofstream(d + "/radar0/data.csv", std::ios::app) << "90000000,,,,,\n90000000,1,0,0,0,9\n";
+  }, "radar0/data.csv:\\d+: a scan without points");
+}
+
+TEST(Dataset, BadImages) {
+  expectError("wrong_size", [](const std::string& d) {
+    cv::imwrite(d + "/cam0/data/50000000.png", cv::Mat(10, 16, CV_8UC1, cv::Scalar(3)));
+  }, "cam0/data.csv:3: image 50000000.png is 16x10, cam0/camchain.yaml says 16x12");
+  expectError("colour", [](const std::string& d) {
+    cv::imwrite(d + "/cam0/data/0.png", cv::Mat(12, 16, CV_8UC3, cv::Scalar(3, 4, 5)));
+  }, "cam0/data.csv:2: image .*0.png must be 8-bit grayscale");
+  expectError("not_png", [](const std::string& d) {
+    std::ofstream(d + "/cam0/data/0.png") << "this is not an image at all, just text";
+  }, "cam0/data.csv:2: image .*0.png is not a PNG");
+  expectError("truncated_png", [](const std::string& d) {
+    const std::string f = d + "/cam0/data/100000000.png";
+    fs::resize_file(f, 40);
+  }, "cam0/data.csv:4: image .*100000000.png cannot be decoded");
+  expectError("escaping_name", [](const std::string& d) {
+    replaceLine(d + "/cam0/data.csv", 2, "0,../../imu0/data.csv");
+  }, "cam0/data.csv:2: filename");
+}
+
+TEST(Dataset, MissingCalibrationKeys) {
+  expectError("no_intrinsics", [](const std::string& d) {
+    const std::string f = d + "/cam0/camchain.yaml";
+    std::ifstream in(f);
+    std::string text((std::istreambuf_iterator<char>(in)), {}), out;
+    std::istringstream lines(text);
+    for (std::string l; std::getline(lines, l);) {
+      if (l.find("intrinsics") == std::string::npos) out += l + "\n";
+    }
+    std::ofstream(f) << out;
+  }, "cam0/camchain.yaml:\\d+:\\d+: 'cam0.intrinsics' is required");
+  expectError("no_noise", [](const std::string& d) {
+    const std::string f = d + "/imu0/imu.yaml";
+    std::ifstream in(f);
+    std::string text((std::istreambuf_iterator<char>(in)), {}), out;
+    std::istringstream lines(text);
+    for (std::string l; std::getline(lines, l);) {
+      if (l.find("gyroscope_noise_density") == std::string::npos) out += l + "\n";
+    }
+    std::ofstream(f) << out;
+  }, "imu0/imu.yaml.*gyroscope_noise_density.*required");
+  expectError("no_radar_extrinsics", [](const std::string& d) {
+    const std::string f = d + "/radar0/radar.yaml";
+    std::ifstream in(f);
+    std::string text((std::istreambuf_iterator<char>(in)), {}), out;
+    std::istringstream lines(text);
+    for (std::string l; std::getline(lines, l);) {
+      if (l.find("p_BR_B") == std::string::npos) out += l + "\n";
+    }
+    std::ofstream(f) << out;
+  }, "radar0/radar.yaml.*p_BR_B.*required");
+}
+
+}  // namespace
+}  // namespace rvio::sim

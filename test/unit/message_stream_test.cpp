@@ -1,0 +1,98 @@
+// The fan-out: every sink gets the same stream in order; a throwing sink is isolated; costs are
+// counted per sink; an out-of-order stream is a harness bug.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "rvio/sim/message_stream.h"
+
+namespace rvio::sim {
+namespace {
+
+struct Recorder : MessageSink {
+  std::vector<std::string> seen;
+  int throw_at_image = -1;
+  void onImu(const ImuSample& m) override { seen.push_back("imu" + std::to_string(m.t_ns)); }
+  void onImage(const Image& m) override {
+    if (throw_at_image == static_cast<int>(seen.size())) throw std::runtime_error("boom");
+    seen.push_back("img" + std::to_string(m.t_ns));
+  }
+  void onRadar(const RadarScan& m) override { seen.push_back("rad" + std::to_string(m.t_ns)); }
+};
+
+ImuSample imu(TimeNs t) {
+  ImuSample s;
+  s.t_ns = t;
+  return s;
+}
+Image image(TimeNs t) {
+  Image i;
+  i.t_ns = t;
+  return i;
+}
+RadarScan scan(TimeNs t, TimeNs chirp) {
+  RadarScan s;
+  s.t_ns = t;
+  s.chirp_duration_ns = chirp;
+  return s;
+}
+
+TEST(MessageStream, RadarArrivesAtMidChirp) {
+  EXPECT_EQ(arrivalNs(scan(100, 40)), 120);
+  EXPECT_EQ(arrivalNs(imu(7)), 7);
+  EXPECT_EQ(arrivalNs(image(9)), 9);
+}
+
+TEST(MessageStream, EverySinkSeesTheSameStream) {
+  MessageFanOut fan;
+  Recorder a, b;
+  fan.add("a", &a);
+  fan.add("b", &b);
+  fan.onImu(imu(0));
+  fan.onImage(image(0));
+  fan.onRadar(scan(-10, 20));  // arrives at 0, after the image at 0
+  fan.onImu(imu(5));
+  EXPECT_EQ(a.seen, (std::vector<std::string>{"imu0", "img0", "rad-10", "imu5"}));
+  EXPECT_EQ(a.seen, b.seen);
+  EXPECT_EQ(fan.stats("a").images, 1u);
+  EXPECT_EQ(fan.stats("a").radar_scans, 1u);
+  EXPECT_EQ(fan.stats("b").imu_samples, 2u);
+  EXPECT_EQ(fan.messages(), 4u);
+  EXPECT_GE(fan.stats("a").image_cpu_ns, 0);
+}
+
+TEST(MessageStream, OutOfOrderIsAHarnessBug) {
+  MessageFanOut fan;
+  fan.onImu(imu(10));
+  EXPECT_THROW(fan.onImu(imu(9)), std::logic_error);
+  MessageFanOut same_time;
+  same_time.onRadar(scan(0, 20));          // arrival 10, rank radar
+  EXPECT_THROW(same_time.onImu(imu(10)), std::logic_error);  // IMU must come before at equal time
+}
+
+TEST(MessageStream, AThrowingSinkFailsAloneWithItsReason) {
+  MessageFanOut fan;
+  Recorder bad, good;
+  bad.throw_at_image = 1;
+  fan.add("bad", &bad);
+  fan.add("good", &good);
+  fan.onImu(imu(0));
+  fan.onImage(image(1));
+  fan.onImu(imu(2));
+  EXPECT_TRUE(fan.stats("bad").failed);
+  EXPECT_EQ(fan.stats("bad").failure, "boom");
+  EXPECT_EQ(bad.seen.size(), 1u);  // nothing after the failure
+  EXPECT_FALSE(fan.stats("good").failed);
+  EXPECT_EQ(good.seen.size(), 3u);
+  EXPECT_THROW(fan.stats("nobody"), std::out_of_range);
+}
+
+TEST(MessageStream, ThreadCpuTimeAdvancesWithWork) {
+  const int64_t t0 = threadCpuNs();
+  volatile double x = 0;
+  for (int i = 0; i < 2'000'000; ++i) x = x + 1e-9 * i;
+  EXPECT_GT(threadCpuNs(), t0);
+}
+
+}  // namespace
+}  // namespace rvio::sim
