@@ -1,0 +1,45 @@
+// One estimator configuration consuming the message stream, and what it produced for the run
+// folder. The four configurations of the paper (rio, vio, radvio, rrxio) come from the estimator
+// library; `imu` is strapdown dead reckoning from rest, a check of the pipeline itself (it drifts
+// quadratically and is not part of the results table).
+//
+// Plugging the estimator in: makeConfigurationRun() builds an adapter that forwards onImu /
+// onImage / onRadar to the estimator facade and collects its output poses (see
+// src/run/estimator_configuration.cpp). Every configuration is built from the same
+// DatasetCalibration, live or replayed, so replay equals the live run.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rvio/eval/run_folder.h"
+#include "rvio/sim/dataset.h"
+#include "rvio/sim/message_stream.h"
+
+namespace rvio::sim {
+
+class ConfigurationRun : public MessageSink {
+ public:
+  /// The estimate (poses at the estimator's output stamps), divergence flag, radar update records
+  /// and radar extrinsic estimates.
+  virtual eval::ConfigurationOutput output() const = 0;
+};
+
+/// The paper's four, in the table's order.
+const std::vector<std::string>& paperConfigurationNames();
+/// Everything --configs accepts.
+const std::vector<std::string>& knownConfigurationNames();
+
+/// Throws std::invalid_argument for a name not in knownConfigurationNames(); std::runtime_error if
+/// the configuration cannot run on this calibration (e.g. vio without a camera) or its estimator
+/// is not available; the run records that as the configuration's failure.
+std::unique_ptr<ConfigurationRun> makeConfigurationRun(const std::string& name,
+                                                       const DatasetCalibration& calibration);
+
+/// The strapdown stand-in: p, v, q integrated from the IMU (trapezoidal on the body rates, mean
+/// specific force over the interval), started at rest with roll and pitch from the first second's
+/// mean specific force, yaw 0, at the origin. One pose per IMU sample.
+std::unique_ptr<ConfigurationRun> makeStrapdownRun();
+
+}  // namespace rvio::sim

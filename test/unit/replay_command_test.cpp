@@ -1,0 +1,78 @@
+// `radvio replay` end to end on small datasets: the run folder, determinism, and bad datasets
+// (clear error naming file and line, non-zero exit, no crash).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "rvio/eval/process.h"
+#include "rvio/eval/run_metrics.h"
+#include "support/dataset_fixture.h"
+
+namespace rvio::sim {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kTmp = std::string(RVIO_TEST_TMP_DIR) + "/replay_command";
+
+eval::ProcessResult radvio(const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {RVIO_RADVIO_EXE};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return eval::runProcess(argv);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ReplayCommand, WritesTheRunFolderAndIsDeterministic) {
+  const std::string data = kTmp + "/resting";
+  fs::remove_all(kTmp);
+  test_support::writeRestingDataset(data, 3.0);
+  for (const char* out : {"a", "b"}) {
+    const auto r = radvio({"replay", data, "--configs", "imu,rio,vio", "--no-figures", "--out",
+                           kTmp + "/" + out});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const std::string run = kTmp + "/a/resting";
+  for (const char* f : {"groundtruth.tum", "imu.tum", "metrics.json"}) {
+    EXPECT_TRUE(fs::exists(run + "/" + f)) << f;
+  }
+  EXPECT_EQ(slurp(run + "/imu.tum"), slurp(kTmp + "/b/resting/imu.tum"));
+  const eval::RunMetrics m = eval::readRunMetrics(run + "/metrics.json");
+  ASSERT_EQ(m.configurations.size(), 3u);
+  const eval::ConfigurationMetrics* imu = m.find("imu");
+  ASSERT_TRUE(imu);
+  EXPECT_FALSE(imu->failed) << imu->failure_reason;
+  ASSERT_TRUE(imu->ape_m);
+  EXPECT_LT(*imu->ape_m, 0.1);  // at rest, dead reckoning stays put (the truth creeps 6 cm)
+  EXPECT_TRUE(m.find("rio")->failed);  // no estimator in this build, or a result: never a crash
+  EXPECT_FALSE(m.find("rio")->failure_reason.empty());
+  EXPECT_NEAR(*m.duration_s, 3.0, 1e-9);
+}
+
+TEST(ReplayCommand, BadDatasetsAreClearErrors) {
+  const std::string data = kTmp + "/bad";
+  fs::remove_all(data);
+  test_support::writeRestingDataset(data, 0.5);
+  {
+    std::ofstream(data + "/imu0/data.csv", std::ios::app) << "1,2,3\n";
+  }
+  auto r = radvio({"replay", data, "--configs", "imu", "--no-figures", "--out", kTmp + "/bad_out"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("imu0/data.csv:103: expected 7 comma-separated fields"), std::string::npos)
+      << r.output;
+  r = radvio({"replay", kTmp + "/nothing_here", "--no-figures"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("no such dataset folder"), std::string::npos) << r.output;
+  r = radvio({"replay", data, "--configs", "rio,xyz"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown configuration 'xyz'"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace rvio::sim

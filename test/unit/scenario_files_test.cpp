@@ -1,0 +1,76 @@
+// The paper's ten scenario files: present, their expected outcomes valid and in the paper's
+// pattern, their waypoint paths of SPEC §4's lengths (the polyline; the flown path is smooth).
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+
+#include "rvio/sim/expected_outcome.h"
+
+namespace rvio::sim {
+namespace {
+
+const std::string kDir = std::string(RVIO_SOURCE_DIR) + "/scenarios/";
+
+double polylineLength(const std::string& file) {
+  const YAML::Node wps = YAML::LoadFile(file)["trajectory"]["waypoints"];
+  double length = 0;
+  for (size_t i = 1; i < wps.size(); ++i) {
+    Eigen::Vector3d a, b;
+    for (int k = 0; k < 3; ++k) {
+      a[k] = wps[i - 1][k].as<double>();
+      b[k] = wps[i][k].as<double>();
+    }
+    length += (b - a).norm();
+  }
+  return length;
+}
+
+TEST(ScenarioFiles, TenPaperScenariosWithValidExpectations) {
+  struct Row {
+    const char* name;
+    double min_m, max_m;
+    const char *rio, *vio, *radvio, *rrxio;
+  };
+  const Row rows[] = {
+      {"forest1", 190, 213, "ok", "ok", "ok", "ok"},
+      {"forest2", 190, 213, "ok", "ok", "ok", "ok"},
+      {"forest3", 190, 213, "ok", "ok", "ok", "ok"},
+      {"forest4", 190, 213, "ok", "ok", "ok", "ok"},
+      {"indoor_dark1", 200, 220, "ok", "ok", "ok", "ok"},
+      {"indoor_dark2", 195, 210, "ok", "failed", "ok", "failed"},
+      {"indoor_fog1", 63, 67, "ok", "failed", "ok", "failed"},
+      {"indoor_fog2", 63, 67, "ok", "failed", "ok", "failed"},
+      {"field1", 1230, 1300, "failed", "ok", "ok", "ok"},
+      {"field2", 1230, 1300, "failed", "ok", "ok", "ok"},
+  };
+  for (const Row& r : rows) {
+    const std::string file = kDir + r.name + ".yaml";
+    SCOPED_TRACE(file);
+    ExpectedOutcome e;
+    ASSERT_NO_THROW(e = loadExpectedOutcome(file));
+    EXPECT_EQ(e.configurations.at("rio").status, r.rio);
+    EXPECT_EQ(e.configurations.at("vio").status, r.vio);
+    EXPECT_EQ(e.configurations.at("radvio").status, r.radvio);
+    EXPECT_EQ(e.configurations.at("rrxio").status, r.rrxio);
+    EXPECT_TRUE(e.configurations.at("radvio").rpe10_max_m.has_value());  // finite everywhere
+    const double length = polylineLength(file);
+    EXPECT_GE(length, r.min_m);
+    EXPECT_LE(length, r.max_m);
+    EXPECT_EQ(YAML::LoadFile(file)["name"].as<std::string>(), r.name);
+    const bool fog = std::string(r.name).rfind("indoor_fog", 0) == 0;
+    EXPECT_EQ(e.drift_variant, fog ? "return_to_start" : "final");
+    if (fog) {  // the loop ends where it started
+      const YAML::Node w = YAML::LoadFile(file)["trajectory"]["waypoints"];
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(w[0][k].as<double>(), w[w.size() - 1][k].as<double>());
+    }
+  }
+}
+
+TEST(ScenarioFiles, FieldReachesBeyondTheDopplerLimit) {
+  EXPECT_EQ(YAML::LoadFile(kDir + "field1.yaml")["trajectory"]["speed_mps"].as<double>(), 11.4);
+  EXPECT_EQ(YAML::LoadFile(kDir + "field2.yaml")["trajectory"]["speed_mps"].as<double>(), 11.0);
+}
+
+}  // namespace
+}  // namespace rvio::sim

@@ -1,0 +1,19 @@
+// What `radvio run` and `radvio replay` share: the --configs list and writing a finished run.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rvio/sim/run_pipeline.h"
+
+namespace rvio::tools {
+
+/// "rio,vio" -> {"rio", "vio"}; throws UsageError naming an unknown or repeated configuration.
+std::vector<std::string> parseConfigurationList(const std::string& list);
+
+/// Writes the run folder (metrics.json, TUM files, CSVs), draws its figures unless `figures` is
+/// false, and prints one line per configuration. Returns the metrics.
+eval::RunMetrics finishRun(const std::string& run_dir, const eval::RunOutput& run,
+                           const sim::RunPipeline& pipeline, bool figures);
+
+}  // namespace rvio::tools
