@@ -125,6 +125,12 @@ void DatasetWriter::finish() {
   }
 }
 
+void writeDatasetInfo(const std::string& dir, const DatasetInfo& info) {
+  std::ofstream f(dir + "/dataset.yaml");
+  f << dataset::infoYaml(info);
+  if (!f) throw DatasetError(dir + "/dataset.yaml: cannot be written");
+}
+
 uint64_t DatasetWriter::bytesWritten() const {
   Files& f = *files_;
   uint64_t n = f.png_bytes + f.yaml_bytes;

@@ -103,6 +103,9 @@ class DatasetWriter : public MessageSink {
   std::unique_ptr<Files> files_;
 };
 
+/// Rewrites DIR/dataset.yaml (e.g. with the length and duration known after the flight).
+void writeDatasetInfo(const std::string& dir, const DatasetInfo& info);
+
 /// Reads and checks a whole dataset when constructed (CSV rows, stamps, calibration keys, the
 /// header of every PNG); images are decoded when played.
 class DatasetReader {
