@@ -1,22 +1,29 @@
 // bench_radar: cost and sparsity of the ray-cast FMCW radar in the forest, indoor and field scenes.
 //
-//   build/release/tools/bench_radar [scans=100]
+//   build/release/tools/bench_radar [scans=100] [--overlay FILE.png]
 //
 // For each scene the quadrotor is placed along a straight line at 1.5 m (yaw swinging ±30°,
 // 3 m/s; 11 m/s in the field, beyond the Doppler limit) and one radar frame is simulated per
 // pose. Prints points per scan (mean/min/max), ms per scan with the grid-accelerated caster and
 // with brute force (every geom on every ray, as mj_ray), and rays per second (thread CPU time).
+// --overlay: hovers in the forest, renders one camera frame and draws the radar scan of the same
+// instant on it (points coloured by radial speed, size by SNR), as a figure.
 #include <algorithm>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "rvio/scenes/scene.h"
 #include "rvio/sensors/radar_model.h"
+#include "rvio/sim/camera_sensor.h"
 #include "rvio/sim/mujoco_ray_caster.h"
+#include "rvio/sim/radar_sensor.h"
+#include "rvio/sim/simulation.h"
 #include "rvio/sim/mujoco_runtime.h"
 #include "rvio/sim/world.h"
 
@@ -142,10 +149,69 @@ void run(const Case& c, int scans) {
               ms_cast / scans, rays / (ms_cast * 1e3), ms_brute / scans, scene.description.c_str());
 }
 
+// One camera frame with the radar scan of the same instant projected onto it.
+void overlay(const std::string& path) {
+  scenes::SceneSpec spec{"forest", 1, {}};
+  const sensors::CameraSettings cam;
+  sim::SensorMounts mounts;
+  mounts.cam0 = cam.extrinsics();
+  const PinholeIntrinsics K = cam.intrinsics();
+  mounts.cam0_width = K.width;
+  mounts.cam0_height = K.height;
+  mounts.cam0_fovy_deg = 2.0 * std::atan(0.5 * K.height / K.fy) * 180.0 / M_PI;
+  auto world = std::make_shared<const sim::WorldModel>(buildScene({"forest", spec, {}, {}, 0}),
+                                                       sim::QuadrotorParams{}, mounts);
+  sim::WaypointTrajectoryOptions opt;
+  opt.yaw_mode = sim::YawMode::kFixed;
+  auto traj = std::make_shared<const sim::WaypointTrajectory>(
+      std::vector<Eigen::Vector3d>{Eigen::Vector3d(0.0, 0.3, 1.5)}, opt);
+  sim::Simulation flight(world, traj);
+  // the camera frame at 1.0 s and the radar scan whose mid-chirp is 1.01 s (hovering)
+  cv::Mat image;
+  RadarScan scan;
+  flight.add(std::make_unique<sim::CameraSensor>(cam, 1, [&](const Image& im) {
+    if (im.t_ns == 1'000'000'000) image = im.gray.clone();
+  }));
+  flight.add(std::make_unique<sim::RadarSensor>(
+      *world, sensors::RadarParams(), 1, [&](const RadarScan& s, const sensors::RadarScanStats&) {
+        if (s.midChirpNs() == 1'010'000'000) scan = s;
+      }));
+  flight.runUntil(1'020'000'000);
+  if (image.empty()) {
+    std::printf("overlay: no camera frame rendered\n");
+    return;
+  }
+  cv::Mat color;
+  cv::cvtColor(image, color, cv::COLOR_GRAY2BGR);
+  const SensorExtrinsics& T_BR = world->mounts().radar0;
+  const SensorExtrinsics T_BC = cam.extrinsics();
+  int drawn = 0;
+  for (const RadarPoint& p : scan.points) {
+    const Eigen::Vector3d p_B = T_BR.q_BS * p.p_R + T_BR.p_BS_B;
+    const Eigen::Vector3d p_C = T_BC.q_BS.conjugate() * (p_B - T_BC.p_BS_B);
+    if (p_C.z() <= 0.1) continue;
+    const cv::Point px(static_cast<int>(std::lround(K.fx * p_C.x() / p_C.z() + K.cx)),
+                       static_cast<int>(std::lround(K.fy * p_C.y() / p_C.z() + K.cy)));
+    // blue approaching, red receding, green static; radius grows with SNR
+    const double v = std::clamp(p.v_r / 1.0, -1.0, 1.0);
+    const cv::Scalar colour(255 * std::max(0.0, -v), 255 * (1 - std::abs(v)), 255 * std::max(0.0, v));
+    const int radius = 3 + static_cast<int>(std::clamp((p.snr_db - 12.0) / 4.0, 0.0, 6.0));
+    cv::circle(color, px, radius, colour, 2, cv::LINE_AA);
+    ++drawn;
+  }
+  cv::imwrite(path, color);
+  std::printf("overlay: %s (forest, hovering; %zu radar points, %d in the image)\n", path.c_str(),
+              scan.points.size(), drawn);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   sim::installMujocoHandlers();
+  if (argc > 2 && std::string(argv[1]) == "--overlay") {
+    overlay(argv[2]);
+    return 0;
+  }
   const int scans = argc > 1 ? std::max(1, std::atoi(argv[1])) : 100;
   std::printf("bench_radar: %d scans per scene, default radar parameters (64 angle bins, "
               "2 rays per bin and axis), Release build\n", scans);
