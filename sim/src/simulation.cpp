@@ -83,7 +83,7 @@ void Simulation::runUntil(TimeNs t_end_ns) {
       processStep();
       processed_ = true;
     }
-    if (t_ns_ >= t_end_ns) return;
+    if (t_ns_ + world_->stepNs() > t_end_ns) return;
     // 6. integrate to t + dt
     mj_Euler(m, data_.get());
     t_ns_ += world_->stepNs();

@@ -38,7 +38,8 @@ class Simulation {
     return ref;
   }
 
-  /// Runs steps until the clock reaches t_end_ns (inclusive: sensors see the state at t_end).
+  /// Processes every step with t <= t_end_ns (sensors see the state of the last one); the clock
+  /// stays there, so consecutive calls continue the same flight.
   void runUntil(TimeNs t_end_ns);
 
   TimeNs now() const { return t_ns_; }
