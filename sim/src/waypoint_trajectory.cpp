@@ -19,7 +19,8 @@ WaypointTrajectory::WaypointTrajectory(const std::vector<Eigen::Vector3d>& waypo
   const int n = static_cast<int>(waypoints.size());
   Eigen::MatrixXd values(n, 3);
   for (int i = 0; i < n; ++i) values.row(i) = waypoints[i].transpose();
-  // segment times proportional to length at 1 m/s, then one exact rescale to the speed asked
+  // segment times proportional to length at 1 m/s (the first and last, which start or end at
+  // rest, at half that speed), then one exact rescale to the speed asked
   std::vector<double> times{0.0};
   for (int i = 1; i < n; ++i) {
     const double d = (waypoints[i] - waypoints[i - 1]).norm();
@@ -27,7 +28,8 @@ WaypointTrajectory::WaypointTrajectory(const std::vector<Eigen::Vector3d>& waypo
       throw std::invalid_argument("trajectory: waypoints " + std::to_string(i - 1) + " and " +
                                   std::to_string(i) + " coincide");
     }
-    times.push_back(times.back() + d);
+    const bool end_segment = (i == 1 || i == n - 1) && n > 2;
+    times.push_back(times.back() + (end_segment ? 2.0 * d : d));
   }
   double vmax = 0;
   if (n > 1) {

@@ -83,12 +83,12 @@ TEST(ImuKinematics, AveragedIdealImuIsTheMeanOfTheSubsteps) {
     EXPECT_LT((out[k].measured.acc_B - f).norm(), 1e-12);
     EXPECT_LT((out[k].measured.gyr_B - w).norm(), 1e-14);
   }
-  // Σ f·dt over a period is the velocity change (in a frame that barely turns in 5 ms)
-  const size_t k = 1000;
-  const BodyTruth &a = log.truth[5 * (k - 1)], &b = log.truth[5 * k];
-  const Eigen::Vector3d dv_I = b.v_I - a.v_I;
-  const Eigen::Vector3d f_I_mean = a.q_IB * out[k].ideal.f_B;
-  EXPECT_LT((dv_I - (f_I_mean + Eigen::Vector3d(0, 0, -kGravity)) * 0.005).norm(), 2e-4);
+  // the force steps chosen are the ones that change the velocity: v(T_k) − v(T_k−1) = Σ a_j dt
+  for (size_t k : {1ul, 700ul, 1500ul}) {
+    Eigen::Vector3d dv = Eigen::Vector3d::Zero();
+    for (size_t j = 5 * (k - 1); j < 5 * k; ++j) dv += log.truth[j].a_I * 1e-3;
+    EXPECT_LT((log.truth[5 * k].v_I - log.truth[5 * (k - 1)].v_I - dv).norm(), 1e-12);
+  }
 }
 
 TEST(ImuKinematics, HoveringIdealImuReadsGravityUp) {

@@ -1,0 +1,26 @@
+// The `sensors` section of a scenario: one settings struct per sensor, each read by its own
+// function in its own file (sensors::readImuParams for `imu`). To add a sensor: add its struct
+// here, its key to readSensorSettings()/writeSensorSettings() in src/scenario/sensor_settings.cpp,
+// and its reader beside the sensor model. A reader may also place the sensor on the body by
+// setting the scenario's SensorMounts (camera and radar extrinsics).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include "rvio/config/yaml_config.h"
+#include "rvio/sensors/imu_params.h"
+#include "rvio/sim/quadrotor.h"
+
+namespace rvio::sim {
+
+struct SensorSettings {
+  sensors::ImuParams imu;
+};
+
+/// Reads the `sensors` map; every problem goes to the reader's diagnostics.
+void readSensorSettings(config::MapReader& section, SensorSettings& out, SensorMounts& mounts);
+/// Writes the body of the `sensors` map.
+void writeSensorSettings(YAML::Emitter& out, const SensorSettings& settings,
+                         const SensorMounts& mounts);
+
+}  // namespace rvio::sim

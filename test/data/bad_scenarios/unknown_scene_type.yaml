@@ -1,0 +1,4 @@
+# expect: 'scene.type' must be one of {flat
+name: unknown_scene_type
+scene: {type: jungle}
+trajectory: {waypoints: [[0, 0, 1]]}

@@ -1,0 +1,54 @@
+// `radvio sim` is deterministic: the same seed writes byte-identical imu.csv and groundtruth.tum;
+// another seed changes the IMU noise but not the flight. The run folder holds every file.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path runSim(const std::string& tag, const std::string& extra) {
+  const fs::path out = fs::path(RVIO_TEST_TMP_DIR) / ("determinism_" + tag);
+  fs::remove_all(out);
+  const std::string cmd = std::string(RVIO_RADVIO_EXE) + " sim " + RVIO_SOURCE_DIR +
+                          "/test/data/scenarios/short.yaml --out " + out.string() + " " + extra +
+                          " > /dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  return out / "short";
+}
+
+TEST(SimDeterminism, SameSeedSameBytesOtherSeedOtherNoiseSameFlight) {
+  const fs::path a = runSim("a", ""), b = runSim("b", ""), c = runSim("c", "--seed 12345");
+  for (const char* f : {"groundtruth.tum", "groundtruth.csv", "imu.csv", "imu_bias.csv",
+                        "config.yaml", "manifest.json"}) {
+    EXPECT_TRUE(fs::exists(a / f)) << f;
+  }
+  const std::string imu_a = readFile(a / "imu.csv");
+  EXPECT_GT(imu_a.size(), 1000u);
+  EXPECT_EQ(imu_a, readFile(b / "imu.csv"));
+  EXPECT_EQ(readFile(a / "groundtruth.tum"), readFile(b / "groundtruth.tum"));
+  EXPECT_NE(imu_a, readFile(c / "imu.csv"));
+  EXPECT_EQ(readFile(a / "groundtruth.tum"), readFile(c / "groundtruth.tum"));
+  EXPECT_EQ(readFile(a / "groundtruth.csv"), readFile(c / "groundtruth.csv"));
+  // the effective config records the seed used
+  EXPECT_NE(readFile(c / "config.yaml").find("seed: 12345"), std::string::npos);
+  EXPECT_NE(readFile(c / "manifest.json").find("\"seed\": 12345"), std::string::npos);
+  // 6 s at 200 Hz: samples 0..1200 plus a header line
+  const std::string tum = readFile(a / "groundtruth.tum");
+  EXPECT_EQ(std::count(imu_a.begin(), imu_a.end(), '\n'), 1202);
+  EXPECT_EQ(std::count(tum.begin(), tum.end(), '\n'), 1202);
+}
+
+}  // namespace
