@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "rvio/sim/expected_outcome.h"
+#include "rvio/sim/scenario.h"
 
 namespace rvio::sim {
 namespace {
@@ -58,6 +59,11 @@ TEST(ScenarioFiles, TenPaperScenariosWithValidExpectations) {
     EXPECT_GE(length, r.min_m);
     EXPECT_LE(length, r.max_m);
     EXPECT_EQ(YAML::LoadFile(file)["name"].as<std::string>(), r.name);
+    Scenario scenario;  // the whole file through the scenario loader (scene built once)
+    ASSERT_NO_THROW(scenario = loadScenario(file));
+    EXPECT_EQ(scenario.expected.configurations.size(), 4u);
+    EXPECT_TRUE(scenario.sensors.camera.has_value());
+    EXPECT_TRUE(scenario.sensors.radar.enabled);
     const bool fog = std::string(r.name).rfind("indoor_fog", 0) == 0;
     EXPECT_EQ(e.drift_variant, fog ? "return_to_start" : "final");
     if (fog) {  // the loop ends where it started
@@ -65,6 +71,17 @@ TEST(ScenarioFiles, TenPaperScenariosWithValidExpectations) {
       for (int k = 0; k < 3; ++k) EXPECT_EQ(w[0][k].as<double>(), w[w.size() - 1][k].as<double>());
     }
   }
+}
+
+TEST(ScenarioFiles, ConditionsReachTheSensors) {
+  const Scenario dark1 = loadScenario(kDir + "indoor_dark1.yaml");
+  const Scenario dark2 = loadScenario(kDir + "indoor_dark2.yaml");
+  EXPECT_TRUE(dark1.sensors.camera->lighting.onboard.enabled);
+  EXPECT_FALSE(dark2.sensors.camera->lighting.onboard.enabled);
+  EXPECT_FALSE(dark2.sensors.camera->lighting.scene_lights);
+  EXPECT_EQ(dark2.sensors.camera->lighting.ambient, 0.0);
+  EXPECT_GT(loadScenario(kDir + "indoor_fog1.yaml").sensors.camera->fog.visibility_m, 0.0);
+  EXPECT_FALSE(loadScenario(kDir + "forest1.yaml").sensors.camera->fog.enabled());
 }
 
 TEST(ScenarioFiles, FieldReachesBeyondTheDopplerLimit) {

@@ -54,6 +54,8 @@ Scenario readScenario(const YAML::Node& root, config::Diagnostics& diag, const s
   } else {
     checkDivides(r, "sensors", s.sensors.imu.rate_hz, s.physics_rate_hz, "the IMU rate");
   }
+  config::MapReader expected = r.map("expected");
+  readExpectedOutcome(expected, s.expected);
   r.finish();
   return s;
 }

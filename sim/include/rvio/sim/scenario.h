@@ -31,6 +31,7 @@
 
 #include "rvio/scenes/scene.h"
 #include "rvio/sim/controller.h"
+#include "rvio/sim/expected_outcome.h"
 #include "rvio/sim/quadrotor.h"
 #include "rvio/sim/sensor_settings.h"
 #include "rvio/sim/simulation.h"
@@ -68,6 +69,7 @@ struct Scenario {
   ControllerGains controller;
   SensorMounts mounts;
   SensorSettings sensors;
+  ExpectedOutcome expected;  ///< `expected:` (expected_outcome.h)
 
   TimeNs stepNs() const { return kNsPerSecond / physics_rate_hz; }
 };

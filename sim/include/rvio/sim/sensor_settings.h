@@ -7,14 +7,23 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
+
 #include "rvio/config/yaml_config.h"
+#include "rvio/sensors/camera_settings.h"
 #include "rvio/sensors/imu_params.h"
+#include "rvio/sensors/radar_settings.h"
 #include "rvio/sim/quadrotor.h"
 
 namespace rvio::sim {
 
 struct SensorSettings {
   sensors::ImuParams imu;
+  /// `camera: {...}` (CameraSettings::read) or `camera: off`; absent: the default camera.
+  /// The reader also mounts cam0 (extrinsics(), fovy, size) on the body.
+  std::optional<sensors::CameraSettings> camera = sensors::CameraSettings{};
+  YAML::Node camera_yaml;  ///< the section as given (written back to the effective config)
+  sensors::RadarSettings radar;  ///< `radar: {...}` (radar_settings.h); mounts radar0
 };
 
 /// Reads the `sensors` map; every problem goes to the reader's diagnostics.
