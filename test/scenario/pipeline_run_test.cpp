@@ -83,3 +83,30 @@ TEST(PipelineRun, ReplayOfTheRecordingEqualsTheLiveRun) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(PipelineRun, SuiteFliesScenariosInParallelAndWritesTheTable) {
+  const std::string out = kTmp + "/suite";
+  fs::remove_all(out);
+  fs::create_directories(kTmp);
+  // a second scenario: the short one under another name with a shorter flight
+  std::string text = slurp(kScenario);
+  text.replace(text.find("name: pipeline_short"), 20, "name: pipeline_other");
+  text.replace(text.find("duration_s: 8"), 13, "duration_s: 5");
+  const std::string other = kTmp + "/pipeline_other.yaml";
+  std::ofstream(other) << text;
+  const auto r = radvio({"suite", kScenario, other, "--out", out, "--jobs", "2", "--configs",
+                         "imu,radvio", "--no-figures"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("pipeline_short: done"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("pipeline_other: done"), std::string::npos) << r.output;
+  const std::string md = slurp(out + "/results.md"), csv = slurp(out + "/results.csv");
+  EXPECT_NE(md.find("pipeline_short"), std::string::npos) << md;
+  EXPECT_NE(csv.find("pipeline_other"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(out + "/logs/pipeline_short.log"));
+  const auto bad = radvio({"suite", kTmp + "/no_such.yaml", "--out", out});
+  EXPECT_EQ(bad.exit_code, 2);
+}
+
+}  // namespace
