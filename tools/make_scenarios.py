@@ -78,10 +78,10 @@ def main():
     forest_expect = expected(rio=ok % (8, 3, 8), vio=ok % (8, 3, 8), radvio=ok % (5, 2, 5),
                              rrxio=ok % (8, 3, 8))
     # forest: the lane x²/a² + y²/b² = 1 is kept free of trunks; S-turns inside the 4 m lane
-    forests = [("forest1", 20.0, 11.0, 2.0, 4.0, 1, 0.0),
-               ("forest2", 17.0, 11.5, 2.1, 4.5, 2, 0.7),
-               ("forest3", 20.0, 12.0, 1.95, 5.0, 3, 1.9),
-               ("forest4", 15.0, 10.0, 2.4, 4.0, 4, 3.1)]
+    forests = [("forest1", 20.0, 11.0, 1.9, 4.0, 1, 0.0),
+               ("forest2", 17.0, 11.5, 2.0, 4.5, 2, 0.7),
+               ("forest3", 20.0, 12.0, 1.85, 5.0, 3, 1.9),
+               ("forest4", 15.0, 10.0, 2.3, 4.0, 4, 3.1)]
     for name, a, b, laps, speed, seed, phase in forests:
         scene = ("  type: forest\n  seed: %d\n  params: {size_m: 80, trees: 300, clutter: 250, "
                  "lane_a_m: %g, lane_b_m: %g, lane_width_m: 4}") % (seed, a, b)
