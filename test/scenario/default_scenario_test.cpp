@@ -1,25 +1,17 @@
 // The README's default run: `radvio sim scenarios/default.yaml` flies the whole minute, tracks
 // the figure-eight closely and writes a complete, consistent run folder.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "rvio/eval/trajectory.h"
+#include "support/files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rvio::test_support::readFile;
 
 double jsonNumber(const std::string& json, const std::string& key) {
   std::smatch m;
@@ -31,12 +23,12 @@ double jsonNumber(const std::string& json, const std::string& key) {
 TEST(DefaultScenario, FliesAMinuteAndWritesTheRunFolder) {
   const fs::path out = fs::path(RVIO_TEST_TMP_DIR) / "default_scenario";
   fs::remove_all(out);
-  const std::string cmd = std::string(RVIO_RADVIO_EXE) + " sim " + RVIO_SOURCE_DIR +
-                          "/scenarios/default.yaml --out " + out.string() + " > /dev/null";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  ASSERT_EQ(rvio::test_support::runRadvio(std::string("sim ") + RVIO_SOURCE_DIR +
+                                          "/scenarios/default.yaml --out " + out.string() +
+                                          " > /dev/null"),
+            0);
   const fs::path dir = out / "default";
-  const std::string manifest = readFile(dir / "manifest.json");
+  const std::string manifest = readFile((dir / "manifest.json").string());
   EXPECT_EQ(jsonNumber(manifest, "sim_duration_s"), 60.0);
   EXPECT_EQ(jsonNumber(manifest, "imu_samples"), 12001.0);
   EXPECT_LT(jsonNumber(manifest, "tracking_rms_m"), 0.05);

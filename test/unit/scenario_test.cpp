@@ -1,26 +1,20 @@
 // Scenario files: the default loads and round-trips; every broken file in test/data/bad_scenarios
 // gives the message its "# expect:" lines state, and `radvio sim` exits with 1 without crashing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "rvio/sim/scenario.h"
+#include "support/files.h"
 
 namespace rvio::sim {
 namespace {
 
 namespace fs = std::filesystem;
 const fs::path kSource = RVIO_SOURCE_DIR;
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::readFile;
+using test_support::runRadvio;
 
 TEST(Scenario, DefaultLoadsWithItsSettings) {
   const Scenario s = loadScenario((kSource / "scenarios/default.yaml").string());
@@ -69,18 +63,17 @@ TEST(Scenario, BadScenariosGiveTheirMessageAndExitCode1) {
     if (entry.path().extension() != ".yaml") continue;
     ++files;
     std::vector<std::string> expected;
-    std::istringstream lines(readFile(entry.path()));
+    std::istringstream lines(readFile(entry.path().string()));
     for (std::string line; std::getline(lines, line);) {
       if (line.rfind("# expect: ", 0) == 0) expected.push_back(line.substr(10));
     }
     ASSERT_FALSE(expected.empty()) << entry.path() << " states no expected message";
     const fs::path err = fs::path(RVIO_TEST_TMP_DIR) / (entry.path().stem().string() + ".err");
-    const std::string cmd = std::string(RVIO_RADVIO_EXE) + " sim " + entry.path().string() +
-                            " --out " + RVIO_TEST_TMP_DIR + "/bad_runs 2> " + err.string();
-    const int status = std::system(cmd.c_str());
-    ASSERT_TRUE(WIFEXITED(status)) << entry.path() << " crashed";
-    EXPECT_EQ(WEXITSTATUS(status), 1) << entry.path();
-    const std::string message = readFile(err);
+    const int code = runRadvio("sim " + entry.path().string() + " --out " + RVIO_TEST_TMP_DIR +
+                               "/bad_runs 2> " + err.string());
+    ASSERT_NE(code, -1) << entry.path() << " crashed";
+    EXPECT_EQ(code, 1) << entry.path();
+    const std::string message = readFile(err.string());
     for (const auto& e : expected) {
       EXPECT_NE(message.find(e), std::string::npos)
           << entry.path().filename() << "\n  expected: " << e << "\n  got: " << message;
@@ -91,16 +84,12 @@ TEST(Scenario, BadScenariosGiveTheirMessageAndExitCode1) {
 }
 
 TEST(Scenario, BadCommandLinesExitWith2) {
-  const std::string exe = RVIO_RADVIO_EXE;
   const std::string quiet = " > /dev/null 2>&1";
   for (const std::string args : {"sim", "sim a.yaml b.yaml", "sim scenarios/default.yaml --seed x",
                                  "sim scenarios/default.yaml --bogus"}) {
-    const int status = std::system((exe + " " + args + quiet).c_str());
-    ASSERT_TRUE(WIFEXITED(status)) << args;
-    EXPECT_EQ(WEXITSTATUS(status), 2) << args;
+    EXPECT_EQ(runRadvio(args + quiet), 2) << args;
   }
-  const int status = std::system((exe + " sim no/such/file.yaml" + quiet).c_str());
-  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_EQ(runRadvio("sim no/such/file.yaml" + quiet), 1);
 }
 
 }  // namespace

@@ -1,31 +1,23 @@
 // `radvio sim` is deterministic: the same seed writes byte-identical imu.csv and groundtruth.tum;
 // another seed changes the IMU noise but not the flight. The run folder holds every file.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "support/files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rvio::test_support::readFile;
 
 fs::path runSim(const std::string& tag, const std::string& extra) {
   const fs::path out = fs::path(RVIO_TEST_TMP_DIR) / ("determinism_" + tag);
   fs::remove_all(out);
-  const std::string cmd = std::string(RVIO_RADVIO_EXE) + " sim " + RVIO_SOURCE_DIR +
-                          "/test/data/scenarios/short.yaml --out " + out.string() + " " + extra +
-                          " > /dev/null";
-  const int status = std::system(cmd.c_str());
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  const std::string args = std::string("sim ") + RVIO_SOURCE_DIR +
+                           "/test/data/scenarios/short.yaml --out " + out.string() + " " + extra +
+                           " > /dev/null";
+  EXPECT_EQ(rvio::test_support::runRadvio(args), 0) << args;
   return out / "short";
 }
 
