@@ -1,6 +1,7 @@
 #include "rvio/sim/live_run.h"
 
 #include <chrono>
+#include <stdexcept>
 
 #include "rvio/sim/camera_sensor.h"
 #include "rvio/sim/imu_sensor.h"
@@ -38,6 +39,12 @@ FlightRecord flyScenario(const Scenario& s, MessageSink& stream,
     ++record.imu_samples;
     stream.onImu(o.measured);
   }));
+  if (s.sensors.camera && s.sensors.camera->blur_subframes > 1) {
+    // a blurred frame is exposed after its mid-exposure stamp, so it would arrive out of the
+    // stream's order (and a replay could not reproduce when it arrived)
+    throw std::invalid_argument(s.source_file + ": sensors.camera.blur_subframes > 1 (motion blur) "
+                                "is not supported by radvio run / record yet");
+  }
   if (s.sensors.camera) {
     sim->add(std::make_unique<CameraSensor>(*s.sensors.camera, s.seed, [&](const Image& image) {
       ++record.images;
