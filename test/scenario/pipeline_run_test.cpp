@@ -7,28 +7,22 @@
 #include <sstream>
 
 #include "rvio/eval/process.h"
+#include "support/files.h"
+#include "support/radvio_process.h"
 #include "rvio/eval/run_metrics.h"
 #include "rvio/sim/dataset.h"
 
 namespace {
+
+using rvio::test_support::radvio;
+using rvio::test_support::readFile;
 
 namespace fs = std::filesystem;
 const std::string kTmp = std::string(RVIO_TEST_TMP_DIR) + "/pipeline_run";
 const std::string kScenario = std::string(RVIO_SOURCE_DIR) + "/test/data/scenarios/pipeline_short.yaml";
 const std::string kConfigs = "imu,rio,vio,radvio,rrxio";
 
-rvio::eval::ProcessResult radvio(const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {RVIO_RADVIO_EXE};
-  argv.insert(argv.end(), args.begin(), args.end());
-  return rvio::eval::runProcess(argv);
-}
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(PipelineRun, RunWritesAWellFormedRunFolder) {
   fs::remove_all(kTmp + "/run");
@@ -77,9 +71,9 @@ TEST(PipelineRun, ReplayOfTheRecordingEqualsTheLiveRun) {
   for (const auto& e : fs::directory_iterator(live)) {
     const std::string name = e.path().filename().string();
     if (e.path().extension() != ".tum" && e.path().extension() != ".csv") continue;
-    EXPECT_EQ(slurp(live + name), slurp(replay + name)) << name;
+    EXPECT_EQ(readFile(live + name), readFile(replay + name)) << name;
   }
-  EXPECT_FALSE(slurp(live + "imu.tum").empty());
+  EXPECT_FALSE(readFile(live + "imu.tum").empty());
 }
 
 }  // namespace
@@ -91,7 +85,7 @@ TEST(PipelineRun, SuiteFliesScenariosInParallelAndWritesTheTable) {
   fs::remove_all(out);
   fs::create_directories(kTmp);
   // a second scenario: the short one under another name with a shorter flight
-  std::string text = slurp(kScenario);
+  std::string text = readFile(kScenario);
   text.replace(text.find("name: pipeline_short"), 20, "name: pipeline_other");
   text.replace(text.find("duration_s: 8"), 13, "duration_s: 5");
   const std::string other = kTmp + "/pipeline_other.yaml";
@@ -101,7 +95,7 @@ TEST(PipelineRun, SuiteFliesScenariosInParallelAndWritesTheTable) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("pipeline_short: done"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("pipeline_other: done"), std::string::npos) << r.output;
-  const std::string md = slurp(out + "/results.md"), csv = slurp(out + "/results.csv");
+  const std::string md = readFile(out + "/results.md"), csv = readFile(out + "/results.csv");
   EXPECT_NE(md.find("pipeline_short"), std::string::npos) << md;
   EXPECT_NE(csv.find("pipeline_other"), std::string::npos) << csv;
   EXPECT_TRUE(fs::exists(out + "/logs/pipeline_short.log"));

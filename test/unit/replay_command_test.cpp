@@ -7,27 +7,21 @@
 #include <sstream>
 
 #include "rvio/eval/process.h"
+#include "support/files.h"
+#include "support/radvio_process.h"
 #include "rvio/eval/run_metrics.h"
 #include "support/dataset_fixture.h"
 
 namespace rvio::sim {
 namespace {
 
+using rvio::test_support::radvio;
+using rvio::test_support::readFile;
+
 namespace fs = std::filesystem;
 const std::string kTmp = std::string(RVIO_TEST_TMP_DIR) + "/replay_command";
 
-eval::ProcessResult radvio(const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {RVIO_RADVIO_EXE};
-  argv.insert(argv.end(), args.begin(), args.end());
-  return eval::runProcess(argv);
-}
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(ReplayCommand, WritesTheRunFolderAndIsDeterministic) {
   const std::string data = kTmp + "/resting";
@@ -42,7 +36,7 @@ TEST(ReplayCommand, WritesTheRunFolderAndIsDeterministic) {
   for (const char* f : {"groundtruth.tum", "imu.tum", "metrics.json"}) {
     EXPECT_TRUE(fs::exists(run + "/" + f)) << f;
   }
-  EXPECT_EQ(slurp(run + "/imu.tum"), slurp(kTmp + "/b/resting/imu.tum"));
+  EXPECT_EQ(readFile(run + "/imu.tum"), readFile(kTmp + "/b/resting/imu.tum"));
   const eval::RunMetrics m = eval::readRunMetrics(run + "/metrics.json");
   ASSERT_EQ(m.configurations.size(), 3u);
   const eval::ConfigurationMetrics* imu = m.find("imu");

@@ -6,17 +6,17 @@
 #include <sstream>
 
 #include "rvio/eval/process.h"
+#include "support/files.h"
+#include "support/radvio_process.h"
 
 namespace {
+
+using rvio::test_support::radvio;
+using rvio::test_support::readFile;
 
 const std::string kTmp = std::string(RVIO_TEST_TMP_DIR) + "/run_command";
 const std::string kShort = std::string(RVIO_SOURCE_DIR) + "/test/data/scenarios/pipeline_short.yaml";
 
-rvio::eval::ProcessResult radvio(const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {RVIO_RADVIO_EXE};
-  argv.insert(argv.end(), args.begin(), args.end());
-  return rvio::eval::runProcess(argv);
-}
 
 TEST(RunCommand, BadInputIsAClearError) {
   std::filesystem::create_directories(kTmp);

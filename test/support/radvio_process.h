@@ -1,0 +1,18 @@
+// Runs the `radvio` program without a shell and captures its output (tests of subcommands).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rvio/eval/process.h"
+
+namespace rvio::test_support {
+
+/// `radvio args...`: exit code and interleaved stdout/stderr.
+inline eval::ProcessResult radvio(const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {RVIO_RADVIO_EXE};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return eval::runProcess(argv);
+}
+
+}  // namespace rvio::test_support
