@@ -1,0 +1,56 @@
+// The generic iterated-EKF update on the filter state: any measurement (image patch, radar
+// Doppler point, ...) supplies a function giving its residual and Jacobian at a linearisation
+// point; this file does the iteration, gating, covariance update and reset.
+//
+//   residual r(x) = h(x) − z (m-vector), H = ∂r/∂δx at x (m × dim, error-state layout)
+//   iterate  e_i = x_i ⊟ x̂,  S = H P Hᵀ + R,  K = P Hᵀ S⁻¹,  e_{i+1} = K (H e_i − r(x_i)),
+//            x_{i+1} = x̂ ⊞ e_{i+1}   until |e_{i+1} − e_i| < stop_norm or max_iterations
+//   gate     d² = νᵀ S⁻¹ ν with ν = r(x_i) − H e_i (the innovation w.r.t. the prior)
+//   P⁺ = (I − K H) P (standard) or (I − K H) P (I − K H)ᵀ + K R Kᵀ (Joseph), then the reset
+//   P⁺ ← J P⁺ Jᵀ with J = resetJacobian(x̂, e*) (state/filter_state.h).
+// With max_iterations = 1 this is the plain EKF update.
+#pragma once
+
+#include <functional>
+
+#include "rvio/estimator/state/filter_state.h"
+
+namespace rvio::estimator {
+
+/// Fills the residual and Jacobian at `x`; returns false when the measurement cannot be
+/// evaluated there (e.g. the feature left the image), which rejects the update.
+using MeasurementFunction = std::function<bool(const FilterState& x, VecX& residual, MatX& H)>;
+
+struct IekfOptions {
+  int max_iterations = 20;       ///< 1 = EKF
+  double stop_norm = 1e-4;       ///< on the change of the error-state step
+  double chi2_threshold = 9.21;  ///< ≤ 0 disables gating (9.21: 99 % for 2 DoF; 6.63 for 1 DoF)
+  bool joseph_form = false;
+  bool reject_unconverged = true;  ///< reject when max_iterations pass without convergence
+};
+
+enum class UpdateStatus {
+  kAccepted,
+  kGated,         ///< Mahalanobis distance above the χ² threshold
+  kInvalid,       ///< the measurement function refused the state
+  kNotConverged,  ///< IEKF did not converge (and reject_unconverged)
+  kNumericFailure ///< non-finite residual/Jacobian or S not positive definite
+};
+
+const char* toString(UpdateStatus s);
+
+struct UpdateResult {
+  UpdateStatus status = UpdateStatus::kInvalid;
+  double mahalanobis2 = 0.0;  ///< d² of the last iteration
+  int iterations = 0;
+  VecX delta;  ///< e*: the accepted correction (error-state vector), empty if rejected
+};
+
+/// Updates `x` (mean and covariance) in place; `x` is untouched unless the result is accepted.
+UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction& h,
+                        const IekfOptions& options);
+
+/// P ← J P Jᵀ with the block-diagonal reset Jacobian of a correction `delta` applied to `prior`.
+void applyReset(const FilterState& prior, const VecX& delta, MatX& P);
+
+}  // namespace rvio::estimator

@@ -1,0 +1,117 @@
+#include "rvio/estimator/update/iekf_update.h"
+
+#include <Eigen/Cholesky>
+
+namespace rvio::estimator {
+
+const char* toString(UpdateStatus s) {
+  switch (s) {
+    case UpdateStatus::kAccepted: return "accepted";
+    case UpdateStatus::kGated: return "gated";
+    case UpdateStatus::kInvalid: return "invalid";
+    case UpdateStatus::kNotConverged: return "not_converged";
+    case UpdateStatus::kNumericFailure: return "numeric_failure";
+  }
+  return "unknown";
+}
+
+namespace {
+
+template <int N>
+void applyBlock(MatX& P, int at, const Eigen::Matrix<double, N, N>& j) {
+  P.middleRows<N>(at) = (j * P.middleRows<N>(at)).eval();
+  P.middleCols<N>(at) = (P.middleCols<N>(at) * j.transpose()).eval();
+}
+
+}  // namespace
+
+void applyReset(const FilterState& prior, const VecX& delta, MatX& P) {
+  using L = StateLayout;
+  const StateLayout& l = prior.layout;
+  applyBlock<3>(P, L::kAtt, rightJacobian(delta.segment<3>(L::kAtt)));
+  applyBlock<3>(P, L::kCamAtt, rightJacobian(delta.segment<3>(L::kCamAtt)));
+  if (l.has_radar) applyBlock<3>(P, l.radarAtt(), rightJacobian(delta.segment<3>(l.radarAtt())));
+  for (int i = 0; i < l.num_features; ++i) {
+    if (!prior.features[i].active) continue;
+    const int b = l.bearing(i);
+    const Mat32 n = prior.features[i].bearing.tangentBasis();
+    const Eigen::Matrix2d j = n.transpose() * rightJacobian(n * delta.segment<2>(b)) * n;
+    applyBlock<2>(P, b, j);
+  }
+}
+
+UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction& h,
+                        const IekfOptions& options) {
+  UpdateResult result;
+  const FilterState& prior = x;
+  const MatX& P = prior.P;
+  FilterState mean = prior;  // the mean only: iterations must not copy the covariance
+  mean.P.resize(0, 0);
+  FilterState xi = mean;
+  VecX e_i = VecX::Zero(prior.layout.dim());
+  VecX r;
+  MatX H;
+  MatX pht;
+  Eigen::LLT<MatX> s_llt;
+  bool converged = false;
+  const int max_it = std::max(1, options.max_iterations);
+  for (int it = 0; it < max_it; ++it) {
+    result.iterations = it + 1;
+    if (!h(xi, r, H)) {
+      result.status = UpdateStatus::kInvalid;
+      return result;
+    }
+    if (!r.allFinite() || !H.allFinite()) {
+      result.status = UpdateStatus::kNumericFailure;
+      return result;
+    }
+    pht.noalias() = P * H.transpose();
+    MatX s = H * pht + R;
+    s_llt.compute(s);
+    if (s_llt.info() != Eigen::Success) {
+      result.status = UpdateStatus::kNumericFailure;
+      return result;
+    }
+    const VecX nu = r - H * e_i;
+    result.mahalanobis2 = nu.dot(s_llt.solve(nu));
+    const VecX e_next = -pht * s_llt.solve(nu);
+    const double step = (e_next - e_i).norm();
+    e_i = e_next;
+    xi = mean.boxPlus(e_i);
+    if (step < options.stop_norm) {
+      converged = true;
+      break;
+    }
+  }
+  if (options.chi2_threshold > 0.0 && result.mahalanobis2 > options.chi2_threshold) {
+    result.status = UpdateStatus::kGated;
+    return result;
+  }
+  if (!converged && options.reject_unconverged && max_it > 1) {
+    result.status = UpdateStatus::kNotConverged;
+    return result;
+  }
+  if (!e_i.allFinite()) {
+    result.status = UpdateStatus::kNumericFailure;
+    return result;
+  }
+  // Covariance with the last linearisation: K = P Hᵀ S⁻¹.
+  const MatX k = s_llt.solve(pht.transpose()).transpose();
+  MatX p_new;
+  if (options.joseph_form) {
+    MatX ikh = -k * H;
+    ikh.diagonal().array() += 1.0;
+    p_new = ikh * P * ikh.transpose() + k * R * k.transpose();
+  } else {
+    p_new = P - k * pht.transpose();
+  }
+  applyReset(prior, e_i, p_new);
+  xi.P = std::move(p_new);
+  xi.symmetrize();
+  x = std::move(xi);
+  result.delta = e_i;
+  result.status = UpdateStatus::kAccepted;
+  return result;
+}
+
+}  // namespace rvio::estimator

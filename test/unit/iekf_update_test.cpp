@@ -1,0 +1,122 @@
+// The generic IEKF update: reset Jacobian against numeric, a linear measurement equals the
+// Kalman filter, gating, iteration on a nonlinear measurement, invalid measurements.
+#include <gtest/gtest.h>
+
+#include "rvio/estimator/update/iekf_update.h"
+#include "support/filter_fixtures.h"
+#include "support/numeric_diff.h"
+
+using namespace rvio::estimator;
+using rvio::test::numericJacobian;
+using rvio::test::randomState;
+
+TEST(IekfUpdate, ResetJacobianMatchesNumeric) {
+  const FilterState prior = randomState(5, true, 3);
+  VecX delta = VecX::Random(prior.layout.dim()) * 0.3;
+  const FilterState post = prior.boxPlus(delta);
+  auto f = [&](const VecX& d) -> VecX { return prior.boxPlus(delta + d).boxMinus(post); };
+  MatX num = numericJacobian(f, prior.layout.dim(), 1e-6);
+  for (int i = 0; i < prior.layout.num_features; ++i) {
+    if (!prior.features[i].active) num.block<3, 3>(prior.layout.bearing(i), prior.layout.bearing(i)).setIdentity();
+  }
+  const MatX j = resetJacobian(prior, delta);
+  EXPECT_LT((num - j).cwiseAbs().maxCoeff(), 1e-6);
+  // applyReset is the same J applied blockwise.
+  MatX p = prior.P;
+  applyReset(prior, delta, p);
+  EXPECT_LT((p - j * prior.P * j.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+namespace {
+
+// z = A·(p, v) + noise, a linear measurement of position and velocity.
+MeasurementFunction linearMeasurement(const Eigen::Matrix<double, 2, 6>& a, const Vec2& z) {
+  return [a, z](const FilterState& x, VecX& r, MatX& H) {
+    Eigen::Matrix<double, 6, 1> s;
+    s << x.nav.p_IB_I, x.nav.v_B;
+    r = a * s - z;
+    H = MatX::Zero(2, x.layout.dim());
+    H.leftCols<6>() = a;
+    return true;
+  };
+}
+
+}  // namespace
+
+TEST(IekfUpdate, LinearMeasurementEqualsKalmanFilter) {
+  FilterState x = randomState(3, false, 8);
+  Eigen::Matrix<double, 2, 6> a;
+  a << 1, 0, 0, 0.5, 0, 0, 0, 1, 1, 0, 0, -1;
+  const Vec2 z(0.3, -0.4);
+  const MatX R = 0.01 * MatX::Identity(2, 2);
+  // Textbook KF on the vector part.
+  MatX H = MatX::Zero(2, x.layout.dim());
+  H.leftCols<6>() = a;
+  Eigen::Matrix<double, 6, 1> s;
+  s << x.nav.p_IB_I, x.nav.v_B;
+  const MatX S = H * x.P * H.transpose() + R;
+  const MatX K = x.P * H.transpose() * S.inverse();
+  const VecX dx = K * (z - a * s);
+  const MatX p_kf = x.P - K * H * x.P;
+  const FilterState before = x;
+  for (bool joseph : {false, true}) {
+    x = before;
+    IekfOptions o;
+    o.chi2_threshold = 0.0;
+    o.joseph_form = joseph;
+    const UpdateResult res = iekfUpdate(x, R, linearMeasurement(a, z), o);
+    ASSERT_EQ(res.status, UpdateStatus::kAccepted);
+    EXPECT_LT((x.boxMinus(before) - dx).norm(), 1e-9);
+    EXPECT_LE(res.iterations, 2);
+    // The reset rotates the attitude/bearing blocks; undo it to compare with the KF covariance.
+    MatX j = resetJacobian(before, res.delta);
+    EXPECT_LT((x.P - j * p_kf * j.transpose()).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+TEST(IekfUpdate, GatesOutliersAndLeavesStateUntouched) {
+  FilterState x = randomState(2, false, 4);
+  Eigen::Matrix<double, 2, 6> a = Eigen::Matrix<double, 2, 6>::Zero();
+  a(0, 0) = 1;
+  a(1, 1) = 1;
+  const Vec2 z = x.nav.p_IB_I.head<2>() + Vec2(100.0, 0.0);  // 100 m off, σ ≈ 0.3 m
+  const FilterState before = x;
+  const UpdateResult res = iekfUpdate(x, 0.01 * MatX::Identity(2, 2), linearMeasurement(a, z), {});
+  EXPECT_EQ(res.status, UpdateStatus::kGated);
+  EXPECT_GT(res.mahalanobis2, 9.21);
+  EXPECT_EQ(x.boxMinus(before).norm(), 0.0);
+  EXPECT_EQ((x.P - before.P).norm(), 0.0);
+}
+
+TEST(IekfUpdate, IteratesToTheSolutionOfANonlinearMeasurement) {
+  // Range to the origin measured precisely: the iterated update lands on the measured range.
+  FilterState x = randomState(0, false, 12);
+  x.P.setIdentity();
+  const double z = x.nav.p_IB_I.norm() + 1.0;
+  auto h = [z](const FilterState& s, VecX& r, MatX& H) {
+    r = VecX::Constant(1, s.nav.p_IB_I.norm() - z);
+    H = MatX::Zero(1, s.layout.dim());
+    H.leftCols<3>() = s.nav.p_IB_I.normalized().transpose();
+    return true;
+  };
+  IekfOptions o;
+  o.chi2_threshold = 0.0;
+  const UpdateResult res = iekfUpdate(x, 1e-8 * MatX::Identity(1, 1), h, o);
+  ASSERT_EQ(res.status, UpdateStatus::kAccepted);
+  EXPECT_NEAR(x.nav.p_IB_I.norm(), z, 1e-5);
+  EXPECT_GE(res.iterations, 2);
+}
+
+TEST(IekfUpdate, InvalidAndNonFiniteMeasurementsAreRejected) {
+  FilterState x = randomState(1, false, 1);
+  const FilterState before = x;
+  auto refuse = [](const FilterState&, VecX&, MatX&) { return false; };
+  EXPECT_EQ(iekfUpdate(x, MatX::Identity(1, 1), refuse, {}).status, UpdateStatus::kInvalid);
+  auto nan = [](const FilterState& s, VecX& r, MatX& H) {
+    r = VecX::Constant(1, std::nan(""));
+    H = MatX::Zero(1, s.layout.dim());
+    return true;
+  };
+  EXPECT_EQ(iekfUpdate(x, MatX::Identity(1, 1), nan, {}).status, UpdateStatus::kNumericFailure);
+  EXPECT_EQ(x.boxMinus(before).norm(), 0.0);
+}
