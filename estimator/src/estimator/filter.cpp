@@ -48,6 +48,11 @@ bool Filter::propagateTo(const ImuBuffer& imu, TimeNs t_ns) {
   propagationJacobians(state_, mean.acc_B, mean.gyr_B, total, f_, g_);
   const VecX psd = noiseDensities(state_, config_.noise, config_.estimate_camera_extrinsics);
   propagateCovariance(state_, f_, g_, psd, total);
+  for (int i = 0; i < state_.layout.num_features; ++i) {
+    FeatureState& f = state_.features[i];
+    const int b = state_.layout.bearing(i);
+    if (f.active) f.warp = (f_.block<2, 2>(b, b) * f.warp).eval();
+  }
   // Mean, step by step.
   TimeNs prev = t0;
   for (TimeNs t : imu.stepEnds(t0, t_ns)) {

@@ -11,6 +11,7 @@ const char* toString(UpdateStatus s) {
     case UpdateStatus::kInvalid: return "invalid";
     case UpdateStatus::kNotConverged: return "not_converged";
     case UpdateStatus::kNumericFailure: return "numeric_failure";
+    case UpdateStatus::kRejected: return "rejected";
   }
   return "unknown";
 }
@@ -47,8 +48,9 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
   const MatX& P = prior.P;
   FilterState mean = prior;  // the mean only: iterations must not copy the covariance
   mean.P.resize(0, 0);
-  FilterState xi = mean;
   VecX e_i = VecX::Zero(prior.layout.dim());
+  if (options.initial_delta.size() == e_i.size()) e_i = options.initial_delta;
+  FilterState xi = mean.boxPlus(e_i);
   VecX r;
   MatX H;
   MatX pht;
@@ -93,6 +95,10 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
   }
   if (!e_i.allFinite()) {
     result.status = UpdateStatus::kNumericFailure;
+    return result;
+  }
+  if (options.accept && !options.accept(xi)) {
+    result.status = UpdateStatus::kRejected;
     return result;
   }
   // Covariance with the last linearisation: K = P Hᵀ S⁻¹.

@@ -29,6 +29,10 @@ struct FeatureState {
   bool active = false;
   Bearing bearing;
   double inv_distance = 0.5;
+  /// Tangent-space map δμ_now = warp · δμ_ref from the bearing when the feature's reference
+  /// patch was taken to the current one: the product of the feature's F blocks since then
+  /// (ROVIO's patch warping; not part of the error state).
+  Eigen::Matrix2d warp = Eigen::Matrix2d::Identity();
 };
 
 struct FilterState {

@@ -27,6 +27,11 @@ struct IekfOptions {
   double chi2_threshold = 9.21;  ///< ≤ 0 disables gating (9.21: 99 % for 2 DoF; 6.63 for 1 DoF)
   bool joseph_form = false;
   bool reject_unconverged = true;  ///< reject when max_iterations pass without convergence
+  /// First linearisation point x̂ ⊞ initial_delta (empty: the prior), e.g. a seed from a search.
+  VecX initial_delta;
+  /// A last check of the updated mean before anything is committed (e.g. the patch error at the
+  /// new feature position); false rejects the update with kRejected.
+  std::function<bool(const FilterState& updated)> accept;
 };
 
 enum class UpdateStatus {
@@ -34,7 +39,8 @@ enum class UpdateStatus {
   kGated,         ///< Mahalanobis distance above the χ² threshold
   kInvalid,       ///< the measurement function refused the state
   kNotConverged,  ///< IEKF did not converge (and reject_unconverged)
-  kNumericFailure ///< non-finite residual/Jacobian or S not positive definite
+  kNumericFailure, ///< non-finite residual/Jacobian or S not positive definite
+  kRejected       ///< the accept check refused the updated state
 };
 
 const char* toString(UpdateStatus s);

@@ -1,0 +1,225 @@
+// The Estimator facade: time ordering, rejected inputs counted, divergence flag, determinism of
+// two side-by-side estimators, a stationary rig staying still, configuration from YAML.
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+
+#include "rvio/estimator/estimator.h"
+#include "support/synthetic_scene.h"
+
+using namespace rvio::estimator;
+using rvio::secondsToNs;
+
+namespace {
+
+EstimatorConfig smallConfig() {
+  EstimatorConfig cfg;
+  cfg.camera.width = 320;
+  cfg.camera.height = 240;
+  cfg.camera.fx = cfg.camera.fy = 200.0;
+  cfg.camera.cx = 159.5;
+  cfg.camera.cy = 119.5;
+  cfg.filter.camera = rvio::test::forwardCamera();
+  cfg.vision.bucket_radius_px = 40.0;  // the small image holds 25 features 40 px apart
+  return cfg;
+}
+
+rvio::ImuSample still(rvio::TimeNs t) {
+  rvio::ImuSample s;
+  s.t_ns = t;
+  s.acc_B = Vec3(0, 0, rvio::kGravity);
+  return s;
+}
+
+cv::Mat stillView(const EstimatorConfig& cfg) {
+  return rvio::test::PlaneScene().render(cfg.camera, cfg.filter.camera.q_BS,
+                                         cfg.filter.camera.p_BS_B);
+}
+
+}  // namespace
+
+TEST(Estimator, RejectsAndCountsBadImuSamples) {
+  Estimator est(smallConfig());
+  EXPECT_TRUE(est.addImu(still(secondsToNs(1.0))));
+  EXPECT_FALSE(est.addImu(still(secondsToNs(1.0))));  // duplicate
+  EXPECT_FALSE(est.addImu(still(secondsToNs(0.5))));  // out of order
+  rvio::ImuSample bad = still(secondsToNs(1.1));
+  bad.acc_B.x() = std::nan("");
+  EXPECT_FALSE(est.addImu(bad));
+  bad.acc_B.x() = 0.0;
+  bad.gyr_B.z() = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(est.addImu(bad));
+  EXPECT_TRUE(est.addImu(still(secondsToNs(1.2))));
+  const Health& h = est.health();
+  EXPECT_EQ(h.imu_duplicate, 1);
+  EXPECT_EQ(h.imu_out_of_order, 1);
+  EXPECT_EQ(h.imu_nonfinite, 2);
+  EXPECT_EQ(h.imu_samples, 2);
+}
+
+TEST(Estimator, RejectsAndCountsBadImages) {
+  const EstimatorConfig cfg = smallConfig();
+  Estimator est(cfg);
+  // Before the first IMU sample: nothing to anchor it.
+  EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.01), stillView(cfg)}));
+  // IMU to 0.5 s: the IMU-only propagation lags one step (0.1 s), so the state is at 0.4 s.
+  for (int k = 0; k <= 100; ++k) est.addImu(still(secondsToNs(0.005 * k)));
+  EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.45), cv::Mat()}));
+  EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.45), cv::Mat(240, 320, CV_32F, 0.5)}));
+  EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.45), cv::Mat(100, 100, CV_8UC1, 7)}));
+  EXPECT_FALSE(
+      est.addImage(rvio::Image{secondsToNs(0.45), cv::Mat(240, 320, CV_8UC1, cv::Scalar(0))}));
+  EXPECT_TRUE(est.addImage(rvio::Image{secondsToNs(0.48), stillView(cfg)}));
+  EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.48), stillView(cfg)}));  // duplicate stamp
+  EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.46), stillView(cfg)}));  // older
+  EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.3), stillView(cfg)}));   // behind the state
+  const Health& h = est.health();
+  EXPECT_EQ(h.before_init, 1);
+  EXPECT_EQ(h.images_empty, 2);
+  EXPECT_EQ(h.images_wrong_size, 1);
+  EXPECT_EQ(h.images_black, 1);
+  EXPECT_EQ(h.images_late, 3);
+  EXPECT_EQ(h.images_processed, 1);
+  EXPECT_GT(h.features_active, 5);
+}
+
+TEST(Estimator, RadarWithoutHandlerIsCountedAndBadScansRejected) {
+  Estimator est(smallConfig());
+  for (int k = 0; k <= 100; ++k) est.addImu(still(secondsToNs(0.005 * k)));
+  rvio::RadarScan scan;
+  scan.t_ns = secondsToNs(0.45);
+  scan.points.push_back({Vec3(3, 0, 0), -0.1, 10.0});
+  EXPECT_TRUE(est.addRadar(scan));
+  scan.t_ns = secondsToNs(0.47);
+  scan.points[0].v_r = std::nan("");
+  EXPECT_FALSE(est.addRadar(scan));
+  scan.points[0].v_r = 0.0;
+  scan.t_ns = secondsToNs(0.2);
+  EXPECT_FALSE(est.addRadar(scan));  // behind the state
+  est.addImu(still(secondsToNs(0.5)));
+  est.addImu(still(secondsToNs(0.55)));
+  EXPECT_EQ(est.health().radar_ignored, 1);
+  EXPECT_EQ(est.health().radar_invalid, 1);
+  EXPECT_EQ(est.health().radar_late, 1);
+  // A handler sees the state at the mid-chirp time.
+  rvio::TimeNs seen = 0;
+  est.setRadarHandler([&](Filter& f, const ImuBuffer&, const rvio::RadarScan&, Health&) {
+    seen = f.state().t_ns;
+    return true;
+  });
+  scan.t_ns = secondsToNs(0.55);
+  scan.chirp_duration_ns = secondsToNs(0.02);
+  EXPECT_TRUE(est.addRadar(scan));
+  est.addImu(still(secondsToNs(0.6)));
+  EXPECT_EQ(seen, secondsToNs(0.56));
+  EXPECT_EQ(est.health().radar_processed, 1);
+}
+
+TEST(Estimator, DivergenceSetsTheFlagAndOutputsStayFinite) {
+  Estimator est(smallConfig());
+  for (int k = 0; k <= 2000; ++k) {
+    rvio::ImuSample s = still(secondsToNs(0.005 * k));
+    if (k > 100) s.acc_B.x() = 500.0;  // 50 g: the speed limit is passed within a second
+    est.addImu(s);
+  }
+  EXPECT_TRUE(est.health().diverged);
+  EXPECT_FALSE(est.health().diverged_reason.empty());
+  ASSERT_TRUE(est.latest());
+  EXPECT_TRUE(est.latest()->p_IB_I.allFinite());
+  EXPECT_TRUE(est.latest()->covariance.allFinite());
+  EXPECT_TRUE(est.latest()->health.diverged);
+  for (const EstimatorOutput& o : est.takeOutputs()) EXPECT_TRUE(o.v_B.allFinite());
+}
+
+TEST(Estimator, StationaryRigWithImagesStaysStill) {
+  const EstimatorConfig cfg = smallConfig();
+  Estimator est(cfg);
+  const cv::Mat view = stillView(cfg);
+  for (int k = 0; k <= 1000; ++k) {  // 5 s at 200 Hz, images at 20 Hz
+    const rvio::TimeNs t = secondsToNs(0.005 * k);
+    est.addImu(still(t));
+    if (k % 10 == 0 && k > 0) est.addImage(rvio::Image{t, view});
+  }
+  ASSERT_TRUE(est.latest());
+  const EstimatorOutput& o = *est.latest();
+  EXPECT_LT(o.p_IB_I.norm(), 0.01);
+  EXPECT_LT(o.v_B.norm(), 0.01);
+  EXPECT_GT(o.health.features_tracked, 10);
+  EXPECT_FALSE(o.health.diverged);
+}
+
+TEST(Estimator, TwoEstimatorsSideBySideAreIndependentAndDeterministic) {
+  EstimatorConfig cfg = smallConfig();
+  Estimator a(cfg), b(cfg);
+  cfg.filter.max_features = 5;
+  Estimator c(cfg);
+  const rvio::test::WobbleTrajectory traj;
+  const rvio::test::PlaneScene scene;
+  for (int k = 0; k <= 300; ++k) {
+    const rvio::TimeNs t = secondsToNs(0.005 * k);
+    for (Estimator* e : {&a, &b, &c}) e->addImu(traj.imu(t));
+    if (k % 10 == 0 && k > 0) {
+      const rvio::test::TrajectoryPoint s = traj.at(rvio::nsToSeconds(t));
+      const rvio::SensorExtrinsics& cam = cfg.filter.camera;
+      const cv::Mat img = scene.render(cfg.camera, s.q_IB * cam.q_BS, s.p_IB_I + s.q_IB * cam.p_BS_B);
+      for (Estimator* e : {&a, &b, &c}) e->addImage(rvio::Image{t, img});
+    }
+  }
+  ASSERT_TRUE(a.latest() && b.latest() && c.latest());
+  EXPECT_EQ(a.latest()->p_IB_I, b.latest()->p_IB_I);
+  EXPECT_EQ(a.latest()->covariance, b.latest()->covariance);
+  EXPECT_LE(c.latest()->features.size(), 5u);
+  EXPECT_GT(a.latest()->features.size(), 5u);
+}
+
+TEST(EstimatorConfig, DefaultsAreTheDocumentedValues) {
+  const EstimatorConfig c;
+  EXPECT_EQ(c.filter.max_features, 25);
+  EXPECT_FALSE(c.filter.estimate_camera_extrinsics);
+  EXPECT_EQ(c.vision.pyramid_levels, 4);
+  EXPECT_EQ(c.vision.patch_size, 6);
+  EXPECT_EQ(c.vision.min_level, 1);
+  EXPECT_EQ(c.vision.max_level, 2);
+  EXPECT_DOUBLE_EQ(c.vision.intensity_noise, 400.0);
+  EXPECT_DOUBLE_EQ(c.vision.chi2_threshold, 9.21);
+  EXPECT_DOUBLE_EQ(c.vision.iekf_stop_norm, 1e-4);
+  EXPECT_EQ(c.vision.iekf_max_iterations, 20);
+  EXPECT_DOUBLE_EQ(c.vision.init_distance_m, 2.0);
+  EXPECT_NO_THROW(c.validate());
+}
+
+TEST(EstimatorConfig, ReadsYamlAndReportsEveryProblem) {
+  const EstimatorConfig c = parseEstimatorConfig(
+      "max_features: 10\ncamera: {width: 640, height: 480, fx: 300, fy: 300, cx: 319.5, cy: 239.5,"
+      " q_BC_xyzw: [0, 0, 0, 1], p_BC_B: [0.1, 0, 0]}\nprocess_noise: {preset: rovio, pos: 2e-4}\n"
+      "vision: {intensity_noise: 100, max_level: 3}\n",
+      "good.yaml");
+  EXPECT_EQ(c.filter.max_features, 10);
+  EXPECT_EQ(c.camera.width, 640);
+  EXPECT_DOUBLE_EQ(c.filter.camera.p_BS_B.x(), 0.1);
+  EXPECT_DOUBLE_EQ(c.filter.noise.pos, 2e-4);
+  EXPECT_DOUBLE_EQ(c.filter.noise.att, ProcessNoise::rovio().att);
+  EXPECT_DOUBLE_EQ(c.vision.intensity_noise, 100.0);
+  EXPECT_EQ(c.vision.max_level, 3);
+  try {
+    parseEstimatorConfig(
+        "max_features: -1\ncamera: {q_BC_xyzw: [0, 0, 0, 2]}\nvision: {min_level: 3, max_level: 2,"
+        " typo: 1}\nprocess_noise: {preset: fast}\n",
+        "bad.yaml");
+    FAIL() << "accepted a bad configuration";
+  } catch (const rvio::config::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("bad.yaml:1:"), std::string::npos) << what;
+    EXPECT_NE(what.find("max_features"), std::string::npos) << what;
+    EXPECT_NE(what.find("camera.q_BC_xyzw"), std::string::npos) << what;
+    EXPECT_NE(what.find("vision.typo"), std::string::npos) << what;
+    EXPECT_NE(what.find("vision.min_level"), std::string::npos) << what;
+    EXPECT_NE(what.find("process_noise.preset"), std::string::npos) << what;
+  }
+}
+
+TEST(EstimatorConfig, InvalidStructIsRejectedByTheConstructor) {
+  EstimatorConfig c;
+  c.vision.max_level = 7;
+  EXPECT_THROW(Estimator{c}, std::invalid_argument);
+}

@@ -1,0 +1,143 @@
+// The photometric image update: its Jacobian w.r.t. the feature bearing against central
+// differences, and a rendered scene with known motion tracked with bounded error.
+#include <gtest/gtest.h>
+
+#include "rvio/estimator/estimator.h"
+#include "rvio/estimator/update/image_update.h"
+#include "support/numeric_diff.h"
+#include "support/synthetic_scene.h"
+
+using namespace rvio::estimator;
+using rvio::test::numericJacobian;
+
+namespace {
+
+rvio::PinholeIntrinsics smallCamera() {
+  rvio::PinholeIntrinsics k;
+  k.width = 320;
+  k.height = 240;
+  k.fx = k.fy = 200.0;
+  k.cx = 159.5;
+  k.cy = 119.5;
+  return k;
+}
+
+}  // namespace
+
+TEST(ImageUpdate, PhotometricJacobianMatchesNumericDerivativeOfInnovation) {
+  const rvio::PinholeIntrinsics k = smallCamera();
+  const PinholeCamera cam(k);
+  // A smooth texture: the residual's Jacobian uses reference-patch gradients from central
+  // differences, which match the true derivative only for structure larger than a few pixels.
+  rvio::test::PlaneScene scene;
+  scene.coarse_cell = 0.6;
+  scene.fine_weight = 0.0;
+  const cv::Mat img = scene.render(k, rvio::test::forwardCamera().q_BS, Vec3::Zero());
+  vision::ImagePyramid pyr;
+  pyr.build(img, 4);
+  VisionConfig cfg;
+  const vision::PhotometricOptions popt = photometricOptions(cfg);
+  const Eigen::Matrix2d kI = Eigen::Matrix2d::Identity();
+  int checked = 0;
+  for (const Vec2& c0 : {Vec2(100.0, 80.0), Vec2(200.0, 150.0), Vec2(150.0, 60.0)}) {
+    const vision::MultilevelPatch patch = vision::MultilevelPatch::extract(pyr, c0, 2);
+    ASSERT_TRUE(patch.isValidRange(0, 2));
+    FilterState x(StateLayout(2, false));
+    x.features[1].active = true;
+    x.features[1].bearing = Bearing::fromVector(cam.unproject(c0 + Vec2(0.4, -0.3)));
+    VecX r;
+    MatX H;
+    ASSERT_TRUE(photometricMeasurement(x, 1, patch, kI, pyr, cam, popt, 8.0, r, H));
+    const int b = x.layout.bearing(1);
+    // Only the two bearing entries of the feature's own slot are non-zero.
+    EXPECT_EQ((H.leftCols(b).cwiseAbs().sum() + H.rightCols(H.cols() - b - 2).cwiseAbs().sum()),
+              0.0);
+    auto f = [&](const VecX& d) -> VecX {
+      FilterState y = x;
+      y.features[1].bearing = x.features[1].bearing.boxPlus(d);
+      VecX ry;
+      MatX hy;
+      EXPECT_TRUE(photometricMeasurement(y, 1, patch, kI, pyr, cam, popt, 8.0, ry, hy));
+      return ry;
+    };
+    // Step of ~0.05 px: the residual is smooth at that scale (cubic sampling).
+    const MatX num = numericJacobian(f, 2, 2.5e-4);
+    const Eigen::Matrix2d h = H.block<2, 2>(0, b);
+    // H uses the reference gradients (ROVIO's approximation), so allow 15 % of its norm.
+    EXPECT_LT((num - h).norm(), 0.15 * h.norm()) << "num\n" << num << "\nH\n" << h;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
+}
+
+namespace {
+
+struct SceneRun {
+  double final_position_error = 0.0;
+  double max_velocity_error = 0.0;
+  double final_velocity_error = 0.0;
+  double path_length = 0.0;
+  double mean_tracked = 0.0;
+  bool diverged = false;
+};
+
+SceneRun runScene(double seconds) {
+  const rvio::PinholeIntrinsics k = smallCamera();
+  const rvio::test::PlaneScene scene;
+  const rvio::test::WobbleTrajectory traj;
+  EstimatorConfig cfg;
+  cfg.camera = k;
+  cfg.filter.camera = rvio::test::forwardCamera();
+  cfg.vision.bucket_radius_px = 40.0;  // the small image holds 25 features 40 px apart
+  Estimator est(cfg);
+  SceneRun run;
+  const rvio::TimeNs imu_dt = rvio::secondsToNs(1.0 / 200.0);
+  const rvio::TimeNs img_dt = rvio::secondsToNs(1.0 / 20.0);
+  const rvio::TimeNs end = rvio::secondsToNs(seconds);
+  Vec3 prev = traj.at(0).p_IB_I;
+  int images = 0, tracked = 0;
+  for (rvio::TimeNs t = 0; t <= end; t += imu_dt) {
+    est.addImu(traj.imu(t));
+    if (t % img_dt == 0 && t > 0) {
+      const rvio::test::TrajectoryPoint s = traj.at(rvio::nsToSeconds(t));
+      const rvio::SensorExtrinsics& cam = cfg.filter.camera;
+      const cv::Mat img = scene.render(k, s.q_IB * cam.q_BS, s.p_IB_I + s.q_IB * cam.p_BS_B);
+      est.addImage(rvio::Image{t, img});
+    }
+    for (const EstimatorOutput& o : est.takeOutputs()) {
+      const rvio::test::TrajectoryPoint s = traj.at(rvio::nsToSeconds(o.t_ns));
+      const double ve = (o.v_B - s.q_IB.conjugate() * s.v_I).norm();
+      run.max_velocity_error = std::max(run.max_velocity_error, o.t_ns > rvio::secondsToNs(2.0) ? ve : 0.0);
+      run.final_velocity_error = ve;
+      run.final_position_error = (o.p_IB_I - s.p_IB_I).norm();
+      if (o.source == EstimatorOutput::Source::kImage) {
+        ++images;
+        tracked += o.health.features_tracked;
+      }
+    }
+    const Vec3 p = traj.at(rvio::nsToSeconds(t)).p_IB_I;
+    run.path_length += (p - prev).norm();
+    prev = p;
+  }
+  run.mean_tracked = images ? static_cast<double>(tracked) / images : 0.0;
+  run.diverged = est.health().diverged;
+  return run;
+}
+
+}  // namespace
+
+TEST(ImageUpdate, RenderedSceneWithKnownMotionIsTrackedWithBoundedError) {
+  const SceneRun run = runScene(6.0);
+  EXPECT_FALSE(run.diverged);
+  EXPECT_GT(run.mean_tracked, 10.0);
+  EXPECT_GT(run.path_length, 2.0);
+  // Without vision the 6 s IMU-only drift from the initial σ_v = 1 m/s prior is metres; with it
+  // the error stays a few percent of the path.
+  EXPECT_LT(run.final_position_error, 0.1 * run.path_length) << "path " << run.path_length;
+  EXPECT_LT(run.max_velocity_error, 0.25);
+  EXPECT_LT(run.final_velocity_error, 0.1);
+  std::printf("scene: path %.2f m, final position error %.3f m, final velocity error %.3f m/s, "
+              "max velocity error after 2 s %.3f m/s, mean tracked %.1f\n",
+              run.path_length, run.final_position_error, run.final_velocity_error,
+              run.max_velocity_error, run.mean_tracked);
+}
