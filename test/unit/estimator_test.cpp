@@ -58,11 +58,12 @@ TEST(Estimator, RejectsAndCountsBadImuSamples) {
 }
 
 TEST(Estimator, RejectsAndCountsBadImages) {
-  const EstimatorConfig cfg = smallConfig();
+  EstimatorConfig cfg = smallConfig();
+  cfg.max_measurement_latency_s = 0.1;
   Estimator est(cfg);
   // Before the first IMU sample: nothing to anchor it.
   EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.01), stillView(cfg)}));
-  // IMU to 0.5 s: the IMU-only propagation lags one step (0.1 s), so the state is at 0.4 s.
+  // IMU to 0.5 s: the IMU-only propagation lags 0.1 s here, so the state is at 0.4 s.
   for (int k = 0; k <= 100; ++k) est.addImu(still(secondsToNs(0.005 * k)));
   EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.45), cv::Mat()}));
   EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.45), cv::Mat(240, 320, CV_32F, 0.5)}));
@@ -84,7 +85,9 @@ TEST(Estimator, RejectsAndCountsBadImages) {
 }
 
 TEST(Estimator, RadarWithoutHandlerIsCountedAndBadScansRejected) {
-  Estimator est(smallConfig());
+  EstimatorConfig cfg = smallConfig();
+  cfg.max_measurement_latency_s = 0.1;
+  Estimator est(cfg);
   for (int k = 0; k <= 100; ++k) est.addImu(still(secondsToNs(0.005 * k)));
   rvio::RadarScan scan;
   scan.t_ns = secondsToNs(0.45);
@@ -222,4 +225,19 @@ TEST(EstimatorConfig, InvalidStructIsRejectedByTheConstructor) {
   EstimatorConfig c;
   c.vision.max_level = 7;
   EXPECT_THROW(Estimator{c}, std::invalid_argument);
+}
+
+TEST(Estimator, ImagesBehindTheImuWithinTheLatencyAreProcessedInOrder) {
+  const EstimatorConfig cfg = smallConfig();  // max_measurement_latency_s = 0.5
+  Estimator est(cfg);
+  for (int k = 0; k <= 200; ++k) est.addImu(still(secondsToNs(0.005 * k)));  // to 1.0 s
+  EXPECT_TRUE(est.addImage(rvio::Image{secondsToNs(0.7), stillView(cfg)}));
+  EXPECT_TRUE(est.addImage(rvio::Image{secondsToNs(0.75), stillView(cfg)}));
+  EXPECT_EQ(est.health().images_processed, 2);
+  EXPECT_EQ(est.health().images_late, 0);
+  std::vector<EstimatorOutput> out = est.takeOutputs();
+  ASSERT_FALSE(out.empty());
+  for (std::size_t i = 1; i < out.size(); ++i) EXPECT_LT(out[i - 1].t_ns, out[i].t_ns);
+  EXPECT_EQ(out.back().t_ns, secondsToNs(0.75));
+  EXPECT_EQ(out.back().source, EstimatorOutput::Source::kImage);
 }

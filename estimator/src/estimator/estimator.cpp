@@ -182,8 +182,9 @@ void Estimator::Impl::process() {
       continue;
     }
     const TimeNs step = secondsToNs(cfg.imu_only_step_s);
-    if (imu.newest() - filter.state().t_ns <= 2 * step) return;
-    filter.propagateTo(imu, imu.newest() - step);
+    const TimeNs lag = secondsToNs(cfg.max_measurement_latency_s);
+    if (imu.newest() - filter.state().t_ns < lag + step) return;
+    filter.propagateTo(imu, filter.state().t_ns + step);
     if (!guard()) return;
     emit(EstimatorOutput::Source::kImu);
     imu.dropBefore(filter.state().t_ns);

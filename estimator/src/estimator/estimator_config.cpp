@@ -113,6 +113,7 @@ void EstimatorConfig::validate() const {
   }
   if (vision.patch_size != vision::kPatchSize) err << "vision.patch_size must be 6; ";
   if (!(imu_only_step_s > 0)) err << "imu_only_step_s must be > 0; ";
+  if (!(max_measurement_latency_s >= 0)) err << "max_measurement_latency_s must be >= 0; ";
   if (!err.str().empty()) throw std::invalid_argument("invalid estimator configuration: " + err.str());
 }
 
@@ -120,6 +121,7 @@ void readEstimatorConfig(MapReader& r, EstimatorConfig& out) {
   r.optional("max_features", out.filter.max_features, config::intRange(0, 200));
   r.optional("estimate_camera_extrinsics", out.filter.estimate_camera_extrinsics);
   r.optional("imu_only_step_s", out.imu_only_step_s, positive());
+  r.optional("max_measurement_latency_s", out.max_measurement_latency_s, nonNegative());
   {
     MapReader c = r.map("camera");
     c.optional("width", out.camera.width, config::positiveInt());

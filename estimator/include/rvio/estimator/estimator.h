@@ -9,8 +9,8 @@
 // v = 0); earlier images/scans are dropped. Every rejected input is counted in Health, never
 // thrown: out-of-order/duplicate/non-finite IMU samples; empty, wrong-type, wrong-size, black
 // or late images; late or non-finite radar scans. With no measurement pending, the state is
-// propagated on the IMU alone in steps of imu_only_step_s, lagging the newest IMU sample by one
-// step so that measurements may arrive a little late.
+// propagated on the IMU alone in steps of imu_only_step_s, staying max_measurement_latency_s
+// behind the newest IMU sample, so images and scans may arrive that much later than the IMU.
 // Divergence (non-finite state or covariance, speed/position/covariance above the health
 // limits): the estimator keeps its last good estimate, sets health.diverged and stops updating.
 // Radar: addRadar buffers the scan; when its mid-chirp time comes the state is propagated there

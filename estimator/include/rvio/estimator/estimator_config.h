@@ -11,6 +11,7 @@
 //   initial_covariance: {pos, vel, att, acc_bias, gyr_bias, cam_pos, cam_att, radar_pos, radar_att}
 //   vision:        {enabled, pyramid_levels, patch_size, min_level, max_level, ...}  (VisionConfig)
 //   health:        {max_speed_mps, max_position_m, max_covariance}
+//   imu_only_step_s: 0.1, max_measurement_latency_s: 0.5
 #pragma once
 
 #include <string>
@@ -75,6 +76,9 @@ struct EstimatorConfig {
   VisionConfig vision;
   HealthConfig health;
   double imu_only_step_s = 0.1;        ///< with no measurement pending, propagate in such steps
+  /// ... lagging the newest IMU sample by this much: images and scans may arrive up to this late
+  /// relative to the IMU stream (older ones are rejected as late).
+  double max_measurement_latency_s = 0.5;
 
   /// Throws std::invalid_argument with every problem when values are inconsistent.
   void validate() const;
