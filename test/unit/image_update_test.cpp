@@ -2,6 +2,8 @@
 // differences, and a rendered scene with known motion tracked with bounded error.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "rvio/estimator/estimator.h"
 #include "rvio/estimator/update/image_update.h"
 #include "support/numeric_diff.h"
@@ -81,7 +83,16 @@ struct SceneRun {
   bool diverged = false;
 };
 
-SceneRun runScene(double seconds) {
+struct ImuErrors {
+  Vec3 acc_bias = Vec3::Zero();
+  Vec3 gyr_bias = Vec3::Zero();
+  double acc_sigma = 0.0;  ///< per sample, m/s²
+  double gyr_sigma = 0.0;  ///< per sample, rad/s
+};
+
+SceneRun runScene(double seconds, const ImuErrors& imu_err = {}) {
+  std::mt19937 rng(77);
+  std::normal_distribution<double> gauss(0.0, 1.0);
   const rvio::PinholeIntrinsics k = smallCamera();
   const rvio::test::PlaneScene scene;
   const rvio::test::WobbleTrajectory traj;
@@ -97,7 +108,10 @@ SceneRun runScene(double seconds) {
   Vec3 prev = traj.at(0).p_IB_I;
   int images = 0, tracked = 0;
   for (rvio::TimeNs t = 0; t <= end; t += imu_dt) {
-    est.addImu(traj.imu(t));
+    rvio::ImuSample m = traj.imu(t);
+    m.acc_B += imu_err.acc_bias + imu_err.acc_sigma * Vec3(gauss(rng), gauss(rng), gauss(rng));
+    m.gyr_B += imu_err.gyr_bias + imu_err.gyr_sigma * Vec3(gauss(rng), gauss(rng), gauss(rng));
+    est.addImu(m);
     if (t % img_dt == 0 && t > 0) {
       const rvio::test::TrajectoryPoint s = traj.at(rvio::nsToSeconds(t));
       const rvio::SensorExtrinsics& cam = cfg.filter.camera;
@@ -140,4 +154,20 @@ TEST(ImageUpdate, RenderedSceneWithKnownMotionIsTrackedWithBoundedError) {
               "max velocity error after 2 s %.3f m/s, mean tracked %.1f\n",
               run.path_length, run.final_position_error, run.final_velocity_error,
               run.max_velocity_error, run.mean_tracked);
+}
+
+TEST(ImageUpdate, RenderedSceneWithNoisyBiasedImuStaysBounded) {
+  ImuErrors e;
+  e.acc_bias = Vec3(0.05, -0.03, 0.04);
+  e.gyr_bias = Vec3(0.003, -0.002, 0.004);
+  e.acc_sigma = 0.02;   // ≈ 1.4e-3 m/s/√Hz at 200 Hz
+  e.gyr_sigma = 0.002;  // ≈ 1.4e-4 rad/s/√Hz
+  const SceneRun run = runScene(6.0, e);
+  EXPECT_FALSE(run.diverged);
+  EXPECT_LT(run.final_position_error, 0.1 * run.path_length);
+  EXPECT_LT(run.final_velocity_error, 0.15);
+  std::printf("noisy scene: path %.2f m, final position error %.3f m, final velocity error %.3f "
+              "m/s, mean tracked %.1f\n",
+              run.path_length, run.final_position_error, run.final_velocity_error,
+              run.mean_tracked);
 }
