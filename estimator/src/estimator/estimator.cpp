@@ -168,7 +168,10 @@ void Estimator::Impl::process() {
         continue;
       }
       if (imu.newest() < t) return;  // wait for the IMU to cover it
-      filter.propagateTo(imu, t);
+      if (!filter.propagateTo(imu, t)) {  // cannot happen with the buffer kept; never silently
+        diverge("IMU buffer does not cover the interval to a measurement");
+        return;
+      }
       if (image_first) {
         processImage(images.front());
         images.pop_front();
@@ -184,7 +187,10 @@ void Estimator::Impl::process() {
     const TimeNs step = secondsToNs(cfg.imu_only_step_s);
     const TimeNs lag = secondsToNs(cfg.max_measurement_latency_s);
     if (imu.newest() - filter.state().t_ns < lag + step) return;
-    filter.propagateTo(imu, filter.state().t_ns + step);
+    if (!filter.propagateTo(imu, filter.state().t_ns + step)) {
+      diverge("IMU buffer does not cover the IMU-only interval");
+      return;
+    }
     if (!guard()) return;
     emit(EstimatorOutput::Source::kImu);
     imu.dropBefore(filter.state().t_ns);
