@@ -46,8 +46,14 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
   UpdateResult result;
   const FilterState& prior = x;
   const MatX& P = prior.P;
-  FilterState mean = prior;  // the mean only: iterations must not copy the covariance
-  mean.P.resize(0, 0);
+  // The mean only: the iterations must not copy the covariance.
+  FilterState mean;
+  mean.layout = prior.layout;
+  mean.t_ns = prior.t_ns;
+  mean.nav = prior.nav;
+  mean.camera = prior.camera;
+  mean.radar = prior.radar;
+  mean.features = prior.features;
   VecX e_i = VecX::Zero(prior.layout.dim());
   if (options.initial_delta.size() == e_i.size()) e_i = options.initial_delta;
   FilterState xi = mean.boxPlus(e_i);
