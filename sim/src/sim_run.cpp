@@ -12,6 +12,8 @@
 #include "rvio/sensors/random.h"
 #include "rvio/sim/imu_sensor.h"
 #include "rvio/sim/mujoco_runtime.h"
+#include "rvio/sim/radar_sensor.h"
+#include "rvio/sensors/radar_io.h"
 
 namespace rvio::sim {
 
@@ -112,6 +114,22 @@ SimRunSummary runSimToFolder(const Scenario& s, const std::string& out_dir, cons
     ++summary.groundtruth_samples;
   }));
 
+  std::ofstream radar_csv;
+  if (s.sensors.radar.enabled) {
+    const sensors::RadarSettings& radar = s.sensors.radar;
+    writeText(dir / "radar.yaml", sensors::radarYaml("radar0", radar.params, radar.extrinsics()));
+    radar_csv.open(dir / "radar.csv");
+    if (!radar_csv) throw std::runtime_error("cannot write " + (dir / "radar.csv").string());
+    sensors::writeRadarCsvHeader(radar_csv);
+    sim->add(std::make_unique<RadarSensor>(
+        sim->world(), radar.params, s.seed,
+        [&](const RadarScan& scan, const sensors::RadarScanStats&) {
+          sensors::appendRadarCsv(radar_csv, scan);
+          ++summary.radar_scans;
+          summary.radar_points += scan.points.size();
+        }));
+  }
+
   const TimeNs duration = flightDurationNs(s, sim->trajectory());
   const auto t_flight = Clock::now();
   sim->runUntil(duration);
@@ -122,6 +140,9 @@ SimRunSummary runSimToFolder(const Scenario& s, const std::string& out_dir, cons
     if (std::ferror(f->get()) || std::fclose(f->release()) != 0) {
       throw std::runtime_error("cannot write the files of run folder " + dir.string());
     }
+  }
+  if (radar_csv.is_open() && !(radar_csv.flush())) {
+    throw std::runtime_error("cannot write " + (dir / "radar.csv").string());
   }
   eval::writeTum((dir / "groundtruth.tum").string(), tum);
   summary.real_time_factor =
@@ -145,6 +166,8 @@ SimRunSummary runSimToFolder(const Scenario& s, const std::string& out_dir, cons
     << "  \"physics_steps\": " << summary.stats.steps << ",\n"
     << "  \"imu_samples\": " << summary.imu_samples << ",\n"
     << "  \"groundtruth_samples\": " << summary.groundtruth_samples << ",\n"
+    << "  \"radar_scans\": " << summary.radar_scans << ",\n"
+    << "  \"radar_points\": " << summary.radar_points << ",\n"
     << "  \"tracking_rms_m\": " << summary.stats.rmsPositionError() << ",\n"
     << "  \"tracking_max_m\": " << summary.stats.max_position_error_m << ",\n"
     << "  \"saturated_steps\": " << summary.stats.saturated_steps << ",\n"

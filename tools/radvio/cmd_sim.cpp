@@ -26,9 +26,10 @@ std::string gitCommit() {
 
 int runSim(const std::vector<std::string>& args) {
   ArgParser p("radvio sim",
-              "Fly a scenario headless: MuJoCo physics, controller and IMU on one clock. Writes\n"
-              "DIR/<scenario name>/ with groundtruth.tum, groundtruth.csv, imu.csv, imu_bias.csv,\n"
-              "config.yaml (the effective scenario) and manifest.json.");
+              "Fly a scenario headless: MuJoCo physics, controller, IMU and radar on one clock.\n"
+              "Writes DIR/<scenario name>/ with groundtruth.tum, groundtruth.csv, imu.csv,\n"
+              "imu_bias.csv, radar.csv, radar.yaml, config.yaml (the effective scenario) and\n"
+              "manifest.json.");
   p.positional("SCENARIO.yaml", "the scenario file (e.g. scenarios/default.yaml)")
       .option("out", "DIR", "folder for the run folder", "runs")
       .option("seed", "N", "sensor-noise seed, replacing the scenario's seed");
@@ -45,9 +46,12 @@ int runSim(const std::vector<std::string>& args) {
     for (const auto& a : args) info.command_line += " " + a;
     const sim::SimRunSummary r = sim::runSimToFolder(scenario, p.get("out"), info);
     std::printf("%s: %.1f s flown in %.3f s wall (%.1fx real time), %llu IMU samples, "
-                "tracking RMS %.3f m\n",
+                "%llu radar scans (%.1f points/scan), tracking RMS %.3f m\n",
                 r.folder.c_str(), r.sim_duration_s, r.flight_wall_s, r.real_time_factor,
-                static_cast<unsigned long long>(r.imu_samples), r.stats.rmsPositionError());
+                static_cast<unsigned long long>(r.imu_samples),
+                static_cast<unsigned long long>(r.radar_scans),
+                r.radar_scans ? double(r.radar_points) / r.radar_scans : 0.0,
+                r.stats.rmsPositionError());
     return 0;
   } catch (const UsageError& e) {
     std::cerr << "radvio sim: " << e.what() << "\n\n" << p.help();
@@ -58,7 +62,7 @@ int runSim(const std::vector<std::string>& args) {
   }
 }
 
-const CommandRegistration reg{"sim", "fly a scenario headless: ground truth and IMU", &runSim};
+const CommandRegistration reg{"sim", "fly a scenario headless: ground truth, IMU and radar", &runSim};
 
 }  // namespace
 }  // namespace rvio::tools

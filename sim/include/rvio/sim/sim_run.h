@@ -4,6 +4,8 @@
 //   groundtruth.csv   t_s, p_IB_I (3), q_IB xyzw (4), v_B (3), omega_B (3), f_B (3)
 //   imu.csv           t_s, acc_B (3, m/s²), gyr_B (3, rad/s)   the measured samples
 //   imu_bias.csv      t_s, b_a (3), b_g (3)                     the true biases of each sample
+//   radar.csv         t_s, x, y, z, v_r, snr_db   one row per detection (sensors/radar_io.h)
+//   radar.yaml        radar extrinsics (q_BR, p_BR_B) and model parameters (chirp duration, ...)
 //   config.yaml       the effective scenario (defaults filled, --seed applied)
 //   manifest.json     seed, scenario hash, git commit, MuJoCo version, wall time, real-time factor
 #pragma once
@@ -26,6 +28,7 @@ struct SimRunSummary {
   double total_wall_s = 0;      ///< model compilation, flight and writing
   double real_time_factor = 0;  ///< sim_duration_s / flight_wall_s
   uint64_t imu_samples = 0, groundtruth_samples = 0;
+  uint64_t radar_scans = 0, radar_points = 0;
   FlightStats stats;
 };
 
