@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -99,6 +100,49 @@ TEST(RadarRun, DisabledRadarWritesNoRadarFiles) {
   EXPECT_TRUE(fs::exists(d / "imu.csv"));
   EXPECT_FALSE(fs::exists(d / "radar.csv"));
   EXPECT_FALSE(fs::exists(d / "radar.yaml"));
+}
+
+// Fog and darkness are camera settings: the radar of a recorded flight does not change by a byte.
+TEST(RadarRun, FogAndDarknessLeaveRadarScansByteIdentical) {
+  const fs::path dir = fs::path(RVIO_TEST_TMP_DIR) / "radar_fog";
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(RVIO_SOURCE_DIR) / "test/data/scenarios/two_boxes.xml",
+                dir / "two_boxes.xml", fs::copy_options::overwrite_existing);
+  std::string base = readFile(kScenario);
+  base.replace(base.find("duration_s: 4"), 13, "duration_s: 1.5");
+  const char* cameras[] = {
+      "  camera: {width: 160, height: 120}\n",
+      "  camera: {width: 160, height: 120, fog: {visibility_m: 1.5}}\n",
+      "  camera: {width: 160, height: 120, lighting: {ambient: 0, headlight: 0, "
+      "scene_lights: false, sky: 0}}\n"};
+  std::vector<std::string> radar, image;
+  for (int k = 0; k < 3; ++k) {
+    std::string text = base;
+    text.replace(text.find("sensors:\n") + 9, 0, cameras[k]);
+    const fs::path scenario = dir / ("variant" + std::to_string(k) + ".yaml");
+    {
+      std::ofstream out(scenario);
+      out << text;
+    }
+    const fs::path out = dir / ("dataset" + std::to_string(k));
+    fs::remove_all(out);
+    const std::string cmd = std::string(RVIO_RADVIO_EXE) + " record " + scenario.string() +
+                            " --out " + out.string() + " > /dev/null";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+    radar.push_back(readFile(out / "radar0/data.csv"));
+    std::vector<fs::path> pngs;
+    for (const auto& e : fs::directory_iterator(out / "cam0/data")) pngs.push_back(e.path());
+    ASSERT_FALSE(pngs.empty());
+    std::sort(pngs.begin(), pngs.end());
+    image.push_back(readFile(pngs.back()));
+  }
+  // the variants do change what the camera sees
+  EXPECT_NE(image[0], image[1]);
+  EXPECT_NE(image[0], image[2]);
+  EXPECT_GT(std::count(radar[0].begin(), radar[0].end(), '\n'), 30);
+  EXPECT_EQ(radar[0], radar[1]) << "fog changed the radar";
+  EXPECT_EQ(radar[0], radar[2]) << "darkness changed the radar";
 }
 
 }  // namespace
