@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "estimator_run.h"
 #include "rvio/sim/configuration_run.h"
 
 namespace rvio::sim {
@@ -32,8 +33,7 @@ std::unique_ptr<ConfigurationRun> makeConfigurationRun(const std::string& name,
   if (needs_radar && !calibration.radar) {
     throw std::runtime_error(name + " needs a radar and the run has none");
   }
-  // The estimator facade (rvio/estimator/estimator.h) is not in this build yet.
-  throw std::runtime_error("estimator not available in this build");
+  return makeEstimatorRun(name, calibration);
 }
 
 }  // namespace rvio::sim

@@ -1,5 +1,6 @@
 #include "rvio/sim/run_pipeline.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace rvio::sim {
@@ -10,12 +11,14 @@ RunPipeline::RunPipeline(const std::vector<std::string>& configurations,
     for (const Entry& e : entries_) {
       if (e.name == name) throw std::invalid_argument("configuration '" + name + "' given twice");
     }
+    const auto& known = knownConfigurationNames();
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      makeConfigurationRun(name, calibration);  // throws std::invalid_argument listing the names
+    }
     Entry e;
     e.name = name;
     try {
       e.run = makeConfigurationRun(name, calibration);
-    } catch (const std::invalid_argument&) {
-      throw;
     } catch (const std::exception& ex) {
       e.build_failure = ex.what();
     }

@@ -31,9 +31,11 @@ const std::vector<std::string>& paperConfigurationNames();
 /// Everything --configs accepts.
 const std::vector<std::string>& knownConfigurationNames();
 
-/// Throws std::invalid_argument for a name not in knownConfigurationNames(); std::runtime_error if
-/// the configuration cannot run on this calibration (e.g. vio without a camera) or its estimator
-/// is not available; the run records that as the configuration's failure.
+/// Throws std::invalid_argument for a name not in knownConfigurationNames(); any exception if the
+/// configuration cannot run on this calibration (e.g. vio without a camera, an estimator
+/// configuration it rejects) or is not wired yet; the run records that as the configuration's
+/// failure. vio runs the estimator facade (rvio/estimator/estimator.h); rio, radvio and rrxio
+/// wait for the radar fusion to be wired to it (src/run/estimator_run.cpp).
 std::unique_ptr<ConfigurationRun> makeConfigurationRun(const std::string& name,
                                                        const DatasetCalibration& calibration);
 
