@@ -1,0 +1,132 @@
+#include "rvio/estimator/radar/doppler_update.h"
+
+#include <cmath>
+
+#include "rvio/estimator/math/so3.h"
+#include "rvio/estimator/update/iekf_update.h"
+
+namespace rvio::estimator::radar {
+namespace {
+
+using Vec12 = Eigen::Matrix<double, 12, 1>;
+using Row12 = Eigen::Matrix<double, 1, 12>;
+
+// The error-state entries h depends on: δv_B, δb_g, δp_BR_B, δθ_BR (the last two may be absent).
+struct SparseRows {
+  int offset[4];
+  int blocks;  // 2 without, 4 with the radar block
+};
+
+SparseRows sparseRowsOf(const StateLayout& l) {
+  if (l.has_radar) return {{StateLayout::kVel, StateLayout::kGyrBias, l.radarPos(), l.radarAtt()}, 4};
+  return {{StateLayout::kVel, StateLayout::kGyrBias, -1, -1}, 2};
+}
+
+DopplerModelInput modelInput(const FilterState& x, const SensorExtrinsics& fixed_radar,
+                             const Eigen::Vector3d& omega_bar_B) {
+  const SensorExtrinsics& radar = x.layout.has_radar ? x.radar : fixed_radar;
+  return {x.nav.v_B, x.nav.gyr_bias, omega_bar_B, radar.p_BS_B, radar.q_BS};
+}
+
+// h at x̂ ⊞ e restricted to the sparse entries, and its Jacobian there.
+double residualAt(DopplerModelInput in, const Vec12& e, int blocks, const Eigen::Vector3d& mu,
+                  double v_r, Row12& h) {
+  in.v_B += e.segment<3>(0);
+  in.b_g += e.segment<3>(3);
+  if (blocks == 4) {
+    in.p_BR_B += e.segment<3>(6);
+    in.q_BR = in.q_BR * expQuat(e.segment<3>(9));
+  }
+  DopplerJacobians J;
+  const double r = predictRadialSpeed(mu, in, &J) - v_r;
+  h << J.d_v_B, J.d_b_g, J.d_p_BR_B, J.d_theta_BR;
+  if (blocks == 2) h.tail<6>().setZero();
+  return r;
+}
+
+}  // namespace
+
+double dopplerResidual(const FilterState& x, const SensorExtrinsics& fixed_radar,
+                       const Eigen::Vector3d& mu_R, double v_r, const Eigen::Vector3d& omega_bar_B,
+                       Eigen::RowVectorXd* H) {
+  const SparseRows rows = sparseRowsOf(x.layout);
+  Row12 h;
+  const double r = residualAt(modelInput(x, fixed_radar, omega_bar_B), Vec12::Zero(), rows.blocks,
+                              mu_R, v_r, h);
+  if (H != nullptr) {
+    H->setZero(x.layout.dim());
+    for (int b = 0; b < rows.blocks; ++b) H->segment<3>(rows.offset[b]) = h.segment<3>(3 * b);
+  }
+  return r;
+}
+
+DopplerScanStats updateDopplerScan(FilterState& x, const RadarScan& scan,
+                                   const Eigen::Vector3d& omega_bar_B,
+                                   const SensorExtrinsics& fixed_radar,
+                                   const DopplerUpdateConfig& config) {
+  DopplerScanStats stats;
+  stats.points = static_cast<int>(scan.points.size());
+  const SparseRows rows = sparseRowsOf(x.layout);
+  const int n = 3 * rows.blocks;
+  const Eigen::Index dim = x.layout.dim();
+  Eigen::MatrixXd& P = x.P;
+  Eigen::VectorXd pht(dim), e_full(dim);
+  Eigen::VectorXd e_scan = Eigen::VectorXd::Zero(dim);  // summed correction, for the reset
+
+  for (size_t k = 0; k < scan.points.size(); ++k) {
+    const RadarPoint& point = scan.points[k];
+    if (!config.filter.accepts(point)) {
+      ++stats.filtered;
+      continue;
+    }
+    const Eigen::Vector3d mu = point.p_R.normalized();
+    const DopplerModelInput prior = modelInput(x, fixed_radar, omega_bar_B);
+
+    // iterate on the 12 entries h depends on; pht = P Hᵀ is re-gathered per linearisation
+    Vec12 e = Vec12::Zero();
+    Row12 h;
+    double s = 0.0, nu = 0.0;
+    bool ok = true;
+    for (int it = 0; it < std::max(1, config.max_iterations); ++it) {
+      const double r = residualAt(prior, e, rows.blocks, mu, point.v_r, h);
+      pht.noalias() = P.middleCols<3>(rows.offset[0]) * h.segment<3>(0).transpose();
+      for (int b = 1; b < rows.blocks; ++b) {
+        pht.noalias() += P.middleCols<3>(rows.offset[b]) * h.segment<3>(3 * b).transpose();
+      }
+      Vec12 pht_sparse = Vec12::Zero();
+      for (int b = 0; b < rows.blocks; ++b) pht_sparse.segment<3>(3 * b) = pht.segment<3>(rows.offset[b]);
+      s = h.head(n).dot(pht_sparse.head(n)) + config.noise_variance;
+      nu = r - h.head(n).dot(e.head(n));
+      if (!std::isfinite(s) || !std::isfinite(nu) || !(s > 0.0)) {
+        ok = false;
+        break;
+      }
+      const Vec12 e_next = -pht_sparse * (nu / s);
+      const double step = (e_next - e).norm();
+      e = e_next;
+      if (step < config.stop_norm) break;
+    }
+    if (!ok) {
+      ++stats.failed;
+      continue;
+    }
+    if (config.chi2_gate > 0.0 && nu * nu / s > config.chi2_gate) {
+      ++stats.gated;
+      continue;
+    }
+    // accept: the full correction, the mean, and P ← P − pht phtᵀ / s
+    e_full = -pht * (nu / s);
+    x.applyDelta(e_full);
+    P.noalias() -= pht * (pht.transpose() / s);
+    e_scan += e_full;
+    ++stats.accepted;
+    stats.inliers.push_back(static_cast<int>(k));
+  }
+  if (stats.accepted > 0) {
+    applyReset(x, e_scan, P);
+    x.symmetrize();
+  }
+  return stats;
+}
+
+}  // namespace rvio::estimator::radar
