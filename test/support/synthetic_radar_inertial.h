@@ -20,7 +20,7 @@ struct TruthSample {
 };
 
 struct SyntheticRadarInertial {
-  double tau_s = 1.0;  ///< the trajectory starts at rest: s(t) = t³ / (t² + τ²)
+  double tau_s = 1.0;  ///< starts at rest: s(t) = t³ / (t² + τ²); 0: s = t (moving, a(0) = 0)
   double speed_scale = 1.0;
   SensorExtrinsics radar;  ///< true q_BR, p_BR_B
   double imu_rate_hz = 200.0;
@@ -29,7 +29,7 @@ struct SyntheticRadarInertial {
   double acc_noise = 1.4e-3 * std::sqrt(200.0);  ///< m/s² per sample (VN100 density · √rate)
   double gyr_noise = 5.5e-5 * std::sqrt(200.0);  ///< rad/s per sample
   Eigen::Vector3d acc_bias{0.02, -0.01, 0.015};
-  Eigen::Vector3d gyr_bias{0.002, -0.001, 0.0015};
+  Eigen::Vector3d gyr_bias{5e-4, -3e-4, 4e-4};  ///< within the filter prior σ 7e-4 rad/s
   double doppler_noise = std::sqrt(0.002);
   int max_points = 30;
   double outlier_share = 0.0;  ///< share of points with a random radial speed
@@ -46,7 +46,7 @@ struct SyntheticRadarInertial {
     }
   }
 
-  double warp(double t) const { return t * t * t / (t * t + tau_s * tau_s); }
+  double warp(double t) const { return tau_s > 0 ? t * t * t / (t * t + tau_s * tau_s) : t; }
 
   Eigen::Vector3d position(double t) const {
     const double s = speed_scale * warp(t);

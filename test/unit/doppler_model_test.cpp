@@ -1,11 +1,12 @@
 // The Doppler model: value against the convention, the four Jacobian blocks against central
-// differences at random states, the mid-chirp gyro interpolation and the pre-filter in radians.
+// differences at random states and the pre-filter in radians.
 #include "rvio/estimator/radar/doppler_model.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "rvio/estimator/math/so3.h"
 #include "rvio/sensors/random.h"
 
 namespace rvio::estimator::radar {
@@ -16,12 +17,6 @@ using Eigen::Vector3d;
 
 Vector3d randomVector(const sensors::RandomStream& rng, uint64_t index, double scale) {
   return scale * Vector3d(rng.normal(index, 0), rng.normal(index, 1), rng.normal(index, 2));
-}
-
-Quaterniond expQuat(const Vector3d& theta) {
-  const double angle = theta.norm();
-  if (angle < 1e-12) return Quaterniond(1.0, 0.5 * theta.x(), 0.5 * theta.y(), 0.5 * theta.z());
-  return Quaterniond(Eigen::AngleAxisd(angle, theta / angle));
 }
 
 DopplerModelInput randomInput(const sensors::RandomStream& rng, uint64_t k) {
@@ -100,21 +95,6 @@ TEST(DopplerModel, LeftPerturbationWouldGiveADifferentRotationBlock) {
   const auto left = numericBlock(
       mu, x, [](DopplerModelInput& s, const Vector3d& d) { s.q_BR = expQuat(d) * s.q_BR; });
   EXPECT_GT((J.d_theta_BR - left).norm(), 1e-3);
-}
-
-TEST(GyroInterpolation, LinearBetweenBracketingSamplesAndNulloptOutside) {
-  std::vector<ImuSample> imu(3);
-  for (int i = 0; i < 3; ++i) {
-    imu[i].t_ns = 5'000'000 * i;
-    imu[i].gyr_B = Vector3d(i, 2.0 * i, -i);
-  }
-  const auto mid = interpolateGyro(imu, 7'500'000);
-  ASSERT_TRUE(mid.has_value());
-  EXPECT_NEAR((*mid - Vector3d(1.5, 3.0, -1.5)).norm(), 0.0, 1e-12);
-  ASSERT_TRUE(interpolateGyro(imu, 0).has_value());
-  EXPECT_FALSE(interpolateGyro(imu, -1).has_value());
-  EXPECT_FALSE(interpolateGyro(imu, 10'000'001).has_value());
-  EXPECT_FALSE(interpolateGyro({}, 0).has_value());
 }
 
 RadarPoint pointAt(double range, double azimuth_deg, double elevation_deg, double snr = 20.0) {

@@ -25,9 +25,8 @@ double rotationErrorDeg(const Quat& a, const Quat& b) {
   return logQuat(a.conjugate() * b).norm() * 180.0 / M_PI;
 }
 
-RunResult run(const test::SyntheticRadarInertial& world, const std::string& preset,
+RunResult run(const test::SyntheticRadarInertial& world, const RadarFusionConfig& rc,
               const SensorExtrinsics& radar_prior, double duration_s) {
-  const RadarFusionConfig rc = RadarFusionConfig::preset(preset);
   FilterConfig fc;
   fc.max_features = 0;
   fc.radar_block = rc.estimate_extrinsics;
@@ -65,40 +64,61 @@ RunResult run(const test::SyntheticRadarInertial& world, const std::string& pres
 
 TEST(RadarInertialRun, RioKeepsDriftSmall) {
   const test::SyntheticRadarInertial world(21);
-  const RunResult r = run(world, "rio", world.radar, 60.0);
+  const RunResult r = run(world, RadarFusionConfig::preset("rio"), world.radar, 120.0);
   std::printf("rio: path %.1f m, final error %.3f m (%.2f %%), accepted %ld gated %ld\n",
               r.path_length_m, r.final_error_m, 100.0 * r.final_error_m / r.path_length_m,
               r.counters.points_accepted, r.counters.points_gated);
-  EXPECT_GT(r.path_length_m, 100.0);
+  EXPECT_GT(r.path_length_m, 200.0);
   EXPECT_LT(r.final_error_m / r.path_length_m, 0.01);
   EXPECT_LT(r.counters.points_gated, r.counters.points_accepted / 20);
-  EXPECT_LT(r.final_rotation_error_deg, 2.0);
+  EXPECT_LT(r.final_rotation_error_deg, 1.0);
 }
 
 TEST(RadarInertialRun, RrxioVelocityUpdatesWorkOnTheSameStream) {
   test::SyntheticRadarInertial world(22);
   world.outlier_share = 0.2;
-  const RunResult r = run(world, "rrxio", world.radar, 60.0);
+  const RunResult r = run(world, RadarFusionConfig::preset("rrxio"), world.radar, 60.0);
   std::printf("rrxio: path %.1f m, final error %.3f m (%.2f %%), velocity updates %ld/%ld\n",
               r.path_length_m, r.final_error_m, 100.0 * r.final_error_m / r.path_length_m,
               r.counters.velocity_updates_accepted, r.counters.scans);
   EXPECT_GT(r.counters.velocity_updates_accepted, r.counters.scans * 9 / 10);
-  EXPECT_LT(r.final_error_m / r.path_length_m, 0.02);
+  EXPECT_LT(r.final_error_m / r.path_length_m, 0.01);
 }
 
+// A faster, more agile run (up to ~4.5 m/s, 0.3 rad/s yaw) with the rotation prior of q_BR
+// turned by 80° about the radar y axis; the default covariances (σ_θ ≈ 5.7°). Needs the gate
+// lock-out recovery of doppler_update.h: without it every point is gated and it never converges.
 TEST(RadarInertialRun, RadarRotationConvergesFromEightyDegreesAboutRadarY) {
-  const test::SyntheticRadarInertial world(23);
-  SensorExtrinsics prior = world.radar;
-  prior.q_BS = world.radar.q_BS * expQuat(Vec3(0.0, 80.0 * M_PI / 180.0, 0.0));
-  const RunResult r = run(world, "rio", prior, 60.0);
-  std::printf("radar rotation error (deg) over time, prior 80 deg about radar y:\n");
-  for (const auto& [t, e] : r.rotation_error_deg) {
-    if (static_cast<int>(std::round(t * 10)) % 20 == 0) std::printf("  t=%5.1f s  %7.3f\n", t, e);
+  int converged = 0, seeds = 0;
+  for (uint64_t seed = 23; seed <= 30; ++seed, ++seeds) {
+    test::SyntheticRadarInertial world(seed);
+    world.speed_scale = 1.5;
+    SensorExtrinsics prior = world.radar;
+    prior.q_BS = world.radar.q_BS * expQuat(Vec3(0.0, 80.0 * M_PI / 180.0, 0.0));
+    const RunResult r = run(world, RadarFusionConfig::preset("rio"), prior, 90.0);
+    ASSERT_FALSE(r.rotation_error_deg.empty());
+    EXPECT_GT(r.rotation_error_deg.front().second, 40.0);  // it really started far off
+    std::printf("seed %2lu: radar rotation error (deg) at t = 0.5, 5, 10, 20, 30, 45, 60, 90 s:",
+                static_cast<unsigned long>(seed));
+    for (const auto& [t, e] : r.rotation_error_deg) {
+      const int ds = static_cast<int>(std::lround(t * 10));
+      if (ds == 5 || ds == 50 || ds == 100 || ds == 200 || ds == 300 || ds == 450 || ds == 600) {
+        std::printf(" %.2f", e);
+      }
+    }
+    std::printf(" %.2f\n", r.final_rotation_error_deg);
+    EXPECT_LT(r.final_rotation_error_deg, 5.0) << "seed " << seed;
+    converged += r.final_rotation_error_deg < 2.0;
+    if (seed == 23) {
+      RadarFusionConfig plain = RadarFusionConfig::preset("rio");
+      plain.doppler.gate_recovery = false;
+      const RunResult p = run(world, plain, prior, 30.0);
+      std::printf("seed 23 without the lock-out recovery: %.1f deg after 30 s\n",
+                  p.final_rotation_error_deg);
+      EXPECT_GT(p.final_rotation_error_deg, 20.0);
+    }
   }
-  std::printf("  final %.3f deg\n", r.final_rotation_error_deg);
-  ASSERT_FALSE(r.rotation_error_deg.empty());
-  EXPECT_GT(r.rotation_error_deg.front().second, 40.0);  // it really started far off
-  EXPECT_LT(r.final_rotation_error_deg, 2.0);
+  EXPECT_GE(converged, seeds - 2) << "seeds within 2 deg after 90 s";
 }
 
 }  // namespace

@@ -3,16 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rvio/estimator/math/so3.h"
+
 namespace rvio::estimator::radar {
-namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
-  Eigen::Matrix3d m;
-  m << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
-  return m;
-}
-
-}  // namespace
 
 Eigen::Vector3d radarVelocity(const DopplerModelInput& x) {
   const Eigen::Vector3d w = x.v_B + (x.omega_bar_B - x.b_g).cross(x.p_BR_B);
@@ -32,21 +25,6 @@ double predictRadialSpeed(const Eigen::Vector3d& mu_R,
     jacobians->d_theta_BR = -mu_R.transpose() * skew(u);
   }
   return -mu_R.dot(u);
-}
-
-std::optional<Eigen::Vector3d> interpolateGyro(const std::vector<ImuSample>& imu_sorted,
-                                               TimeNs t_ns) {
-  const auto after = std::lower_bound(
-      imu_sorted.begin(), imu_sorted.end(), t_ns, [](const ImuSample& s, TimeNs t) {
-        return s.t_ns < t;
-      });
-  if (after == imu_sorted.end()) return std::nullopt;
-  if (after->t_ns == t_ns) return after->gyr_B;
-  if (after == imu_sorted.begin()) return std::nullopt;
-  const ImuSample& before = *(after - 1);
-  const double alpha =
-      static_cast<double>(t_ns - before.t_ns) / static_cast<double>(after->t_ns - before.t_ns);
-  return (1.0 - alpha) * before.gyr_B + alpha * after->gyr_B;
 }
 
 double azimuthRad(const Eigen::Vector3d& p_R) { return std::atan2(p_R.y(), p_R.x()); }

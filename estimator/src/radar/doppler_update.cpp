@@ -44,6 +44,45 @@ double residualAt(DopplerModelInput in, const Vec12& e, int blocks, const Eigen:
   return r;
 }
 
+// Gathers the covariance of the sparse entries.
+Eigen::Matrix<double, 12, 12> sparseCovariance(const Eigen::MatrixXd& P, const SparseRows& rows) {
+  Eigen::Matrix<double, 12, 12> c = Eigen::Matrix<double, 12, 12>::Zero();
+  for (int a = 0; a < rows.blocks; ++a) {
+    for (int b = 0; b < rows.blocks; ++b) {
+      c.block<3, 3>(3 * a, 3 * b) = P.block<3, 3>(rows.offset[a], rows.offset[b]);
+    }
+  }
+  return c;
+}
+
+// The lock-out test of the header: which points to fuse without the gate (empty: none).
+std::vector<bool> lockoutRecovery(const FilterState& x, const RadarScan& scan,
+                                  const Eigen::Vector3d& omega_bar_B,
+                                  const SensorExtrinsics& fixed_radar,
+                                  const DopplerUpdateConfig& config) {
+  if (!config.gate_recovery || config.chi2_gate <= 0.0) return {};
+  const SparseRows rows = sparseRowsOf(x.layout);
+  const Eigen::Matrix<double, 12, 12> c = sparseCovariance(x.P, rows);
+  const DopplerModelInput prior = modelInput(x, fixed_radar, omega_bar_B);
+  int valid = 0, gated = 0;
+  for (const RadarPoint& point : scan.points) {
+    if (!config.filter.accepts(point)) continue;
+    Row12 h;
+    const double r = residualAt(prior, Vec12::Zero(), rows.blocks, point.p_R.normalized(),
+                                point.v_r, h);
+    ++valid;
+    gated += r * r / (h * c * h.transpose() + config.noise_variance) > config.chi2_gate;
+  }
+  const double share = config.recovery_gated_share;
+  if (valid < config.recovery_min_points || gated <= share * valid) return {};
+  const EgoVelocityEstimate ego = estimateEgoVelocity(scan, config.recovery_ego_velocity);
+  if (ego.status != EgoVelocityStatus::kOk) return {};
+  if (static_cast<double>(ego.inliers.size()) <= share * valid) return {};
+  std::vector<bool> ungated(scan.points.size(), false);
+  for (int i : ego.inliers) ungated[static_cast<size_t>(i)] = true;
+  return ungated;
+}
+
 }  // namespace
 
 double dopplerResidual(const FilterState& x, const SensorExtrinsics& fixed_radar,
@@ -72,6 +111,8 @@ DopplerScanStats updateDopplerScan(FilterState& x, const RadarScan& scan,
   Eigen::MatrixXd& P = x.P;
   Eigen::VectorXd pht(dim), e_full(dim);
   Eigen::VectorXd e_scan = Eigen::VectorXd::Zero(dim);  // summed correction, for the reset
+  const std::vector<bool> ungated = lockoutRecovery(x, scan, omega_bar_B, fixed_radar, config);
+  stats.gate_recovered = !ungated.empty();
 
   for (size_t k = 0; k < scan.points.size(); ++k) {
     const RadarPoint& point = scan.points[k];
@@ -83,6 +124,7 @@ DopplerScanStats updateDopplerScan(FilterState& x, const RadarScan& scan,
     const DopplerModelInput prior = modelInput(x, fixed_radar, omega_bar_B);
 
     // iterate on the 12 entries h depends on; pht = P Hᵀ is re-gathered per linearisation
+    const bool gate = config.chi2_gate > 0.0 && (ungated.empty() || !ungated[k]);
     Vec12 e = Vec12::Zero();
     Row12 h;
     double s = 0.0, nu = 0.0;
@@ -110,7 +152,7 @@ DopplerScanStats updateDopplerScan(FilterState& x, const RadarScan& scan,
       ++stats.failed;
       continue;
     }
-    if (config.chi2_gate > 0.0 && nu * nu / s > config.chi2_gate) {
+    if (gate && nu * nu / s > config.chi2_gate) {
       ++stats.gated;
       continue;
     }

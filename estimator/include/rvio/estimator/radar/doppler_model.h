@@ -1,5 +1,5 @@
-// The radial-speed (Doppler) measurement model of one radar point, its Jacobians, the mid-chirp
-// gyro interpolation and the per-point pre-filter (paper §III "Radial Speed Measurement Update").
+// The radial-speed (Doppler) measurement model of one radar point, its Jacobians and the
+// per-point pre-filter (paper §III "Radial Speed Measurement Update").
 //
 // Model (conventions.h: v_r = -mu^T v_R):
 //   v_R = R_RB (v_B + (omega_bar - b_g) x p_BR_B)        radar velocity in R
@@ -53,11 +53,6 @@ Eigen::Vector3d radarVelocity(const DopplerModelInput& x);
 double predictRadialSpeed(const Eigen::Vector3d& mu_R,
                           const DopplerModelInput& x,
                           DopplerJacobians* jacobians = nullptr);
-
-/// Gyro linearly interpolated at t_ns from time-sorted samples; nullopt unless two samples
-/// bracket t_ns (the scan is then dropped, as the paper's implementation does).
-std::optional<Eigen::Vector3d> interpolateGyro(const std::vector<ImuSample>& imu_sorted,
-                                               TimeNs t_ns);
 
 /// Per-point acceptance of a radar detection. Angles in RADIANS (the released RadVIO compares
 /// radians with degree limits, so its angular filter never rejects; this one does).

@@ -12,11 +12,20 @@
 // 12 entries h depends on are re-linearised, P Hᵀ is a gather of 12 columns and P⁺ = P − K S Kᵀ
 // a rank-1 downdate. The covariance reset (Jr of the rotation corrections) is applied once per
 // scan with the summed correction, which agrees with per-point resets to first order.
+//
+// Gate lock-out recovery (our addition, switchable): a per-point gate cannot tell "this point is
+// an outlier" from "the state is wrong" (e.g. a radar rotation prior 80° off with a confident
+// covariance). Then every point is gated, the filter runs on the IMU alone and diverges. So when
+// more than `recovery_gated_share` of the valid points fail the gate against the scan's prior
+// AND the REVE ego-velocity of the scan is well conditioned with more than that share of the
+// valid points as inliers (the scan agrees with itself, so the state is what is wrong), those
+// inliers are fused without the gate. gate_recovery = false is the paper's plain gate.
 #pragma once
 
 #include <vector>
 
 #include "rvio/estimator/radar/doppler_model.h"
+#include "rvio/estimator/radar/ego_velocity.h"
 #include "rvio/estimator/state/filter_state.h"
 
 namespace rvio::estimator::radar {
@@ -27,6 +36,10 @@ struct DopplerUpdateConfig {
   int max_iterations = 10;
   double stop_norm = 1e-6;
   RadarPointFilter filter;  ///< range ≥ 0.1 m, |azimuth|, |elevation| ≤ 60°, no SNR limit
+  bool gate_recovery = true;
+  double recovery_gated_share = 0.5;
+  int recovery_min_points = 6;
+  EgoVelocityConfig recovery_ego_velocity;
 };
 
 /// What happened to the points of one scan.
@@ -36,6 +49,7 @@ struct DopplerScanStats {
   int accepted = 0;
   int gated = 0;     ///< rejected by the χ² gate
   int failed = 0;    ///< numeric failure (non-finite, S ≤ 0)
+  bool gate_recovered = false;  ///< the lock-out recovery fused REVE inliers ungated
   std::vector<int> inliers;  ///< indices of the accepted points, in cloud order
 };
 

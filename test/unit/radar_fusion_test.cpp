@@ -1,0 +1,206 @@
+// RadarFusion: the four configurations by name, the radar YAML section, a one/two-point scan that
+// still informs radvio but is rejected by rrxio's ego-velocity, voxel insertion after a Doppler
+// update and the lock-out recovery of a wrong state.
+#include "rvio/estimator/radar/radar_fusion.h"
+
+#include <gtest/gtest.h>
+
+#include "rvio/estimator/math/so3.h"
+
+namespace rvio::estimator::radar {
+namespace {
+
+FilterState movingState(bool radar_block) {
+  FilterState x(StateLayout(0, radar_block));
+  x.P = Eigen::MatrixXd::Identity(x.layout.dim(), x.layout.dim()) * 1e-6;
+  x.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel) = Mat3::Identity() * 0.25;
+  x.nav.v_B = Vec3(2.0, 0.3, -0.1);
+  x.nav.p_IB_I = Vec3(4.0, -2.0, 1.5);
+  x.nav.q_IB = expQuat(Vec3(0.0, 0.0, 0.7));
+  return x;
+}
+
+RadarPoint consistentPoint(const FilterState& x, const Vec3& p_R) {
+  RadarPoint p;
+  p.p_R = p_R;
+  p.snr_db = 20.0;
+  p.v_r = -p_R.normalized().dot(x.radar.q_BS.conjugate() * x.nav.v_B);
+  return p;
+}
+
+TEST(RadarFusionConfig, PresetsByName) {
+  const RadarFusionConfig radvio = RadarFusionConfig::preset("radvio");
+  EXPECT_EQ(radvio.mode, RadarMode::kDopplerPerPoint);
+  EXPECT_TRUE(radvio.estimate_extrinsics);
+  EXPECT_TRUE(radvio.voxel_depth_init);
+  EXPECT_DOUBLE_EQ(radvio.doppler.noise_variance, 0.002);
+  EXPECT_DOUBLE_EQ(radvio.doppler.chi2_gate, 6.63);
+  EXPECT_EQ(RadarFusionConfig::preset("rio").mode, RadarMode::kDopplerPerPoint);
+  EXPECT_EQ(RadarFusionConfig::preset("vio").mode, RadarMode::kOff);
+  const RadarFusionConfig rrxio = RadarFusionConfig::preset("rrxio");
+  EXPECT_EQ(rrxio.mode, RadarMode::kEgoVelocity);
+  EXPECT_FALSE(rrxio.estimate_extrinsics);
+  EXPECT_DOUBLE_EQ(rrxio.velocity_chi2_gate, 9.0);
+  try {
+    RadarFusionConfig::preset("rovio");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("rio, vio, radvio, rrxio"), std::string::npos);
+  }
+}
+
+TEST(RadarFusionConfig, ReadsYamlInDegreesAndRejectsUnknownKeys) {
+  config::Diagnostics diag("radar.yaml");
+  const YAML::Node root = config::parseYamlString(
+      "mode: ego_velocity\ndoppler:\n  azimuth_max_deg: 45\n  noise_variance: 0.02\n"
+      "voxel_map:\n  leaf_m: 0.5\n",
+      diag);
+  RadarFusionConfig c;
+  config::MapReader r(root, "", diag);
+  readRadarFusionConfig(r, c);
+  r.finish();
+  ASSERT_TRUE(diag.ok()) << diag.issues().front().str();
+  EXPECT_EQ(c.mode, RadarMode::kEgoVelocity);
+  EXPECT_NEAR(c.doppler.filter.azimuth_max_rad, M_PI / 4, 1e-12);
+  EXPECT_DOUBLE_EQ(c.doppler.noise_variance, 0.02);
+  EXPECT_DOUBLE_EQ(c.voxel_map.leaf_m, 0.5);
+
+  config::Diagnostics bad("radar.yaml");
+  const YAML::Node broken = config::parseYamlString(
+      "mode: lidar\ndoppler:\n  azimuth_max_rad: 1.0\n  noise_variance: -1\n", bad);
+  config::MapReader rb(broken, "radar", bad);
+  readRadarFusionConfig(rb, c);
+  rb.finish();
+  ASSERT_EQ(bad.issues().size(), 3u);
+  std::string all;
+  for (const auto& issue : bad.issues()) all += issue.str() + "\n";
+  EXPECT_NE(all.find("radar.mode"), std::string::npos) << all;
+  EXPECT_NE(all.find("azimuth_max_rad"), std::string::npos) << all;
+  EXPECT_NE(all.find("radar.doppler.noise_variance"), std::string::npos) << all;
+}
+
+TEST(RadarFusion, SparseScanStillUpdatesRadvioButRrxioRejectsIt) {
+  for (int n : {1, 2}) {
+    RadarScan scan;
+    FilterState truth = movingState(true);
+    scan.points.push_back(consistentPoint(truth, Vec3(6.0, 1.0, 0.2)));
+    if (n == 2) scan.points.push_back(consistentPoint(truth, Vec3(5.0, -2.0, -0.5)));
+
+    FilterState radvio = truth;
+    radvio.nav.v_B += Vec3(0.2, -0.1, 0.05);  // a prior velocity error the points can reduce
+    RadarFusion radvio_fusion(RadarFusionConfig::preset("radvio"), truth.radar);
+    const Mat3 before = radvio.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel);
+    const RadarScanReport rep = radvio_fusion.update(radvio, scan, Vec3::Zero());
+    EXPECT_EQ(rep.doppler.accepted, n);
+    const Mat3 after = radvio.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel);
+    for (const RadarPoint& p : scan.points) {
+      const Vec3 mu = p.p_R.normalized();
+      EXPECT_LT(mu.dot(after * mu), 0.05 * mu.dot(before * mu)) << n << " points";
+    }
+
+    FilterState rrxio = movingState(false);
+    RadarFusion rrxio_fusion(RadarFusionConfig::preset("rrxio"), truth.radar);
+    const FilterState rrxio_before = rrxio;
+    const RadarScanReport rr = rrxio_fusion.update(rrxio, scan, Vec3::Zero());
+    EXPECT_EQ(rr.ego_velocity.status, EgoVelocityStatus::kTooFewPoints);
+    EXPECT_FALSE(rr.velocity_update.has_value());
+    EXPECT_EQ(rrxio.P, rrxio_before.P);
+    EXPECT_EQ(rrxio_fusion.counters().ego_velocity_rejected, 1);
+  }
+}
+
+RadarScan denseScan(const FilterState& truth, int n) {
+  RadarScan scan;
+  for (int i = 0; i < n; ++i) {
+    const double az = (-50.0 + 100.0 * i / n) * M_PI / 180.0;
+    const double el = (-30.0 + 60.0 * ((i * 7) % n) / n) * M_PI / 180.0;
+    scan.points.push_back(consistentPoint(
+        truth, (3.0 + 0.2 * i) *
+                   Vec3(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el))));
+  }
+  return scan;
+}
+
+TEST(RadarFusion, RrxioFusesTheEgoVelocityAsOneThreeDimensionalUpdate) {
+  const FilterState truth = movingState(false);
+  FilterState x = truth;
+  x.nav.v_B += Vec3(0.3, -0.2, 0.1);
+  RadarFusion fusion(RadarFusionConfig::preset("rrxio"), truth.radar);
+  const RadarScanReport rep = fusion.update(x, denseScan(truth, 30), Vec3::Zero());
+  ASSERT_TRUE(rep.velocity_update.has_value());
+  EXPECT_EQ(*rep.velocity_update, UpdateStatus::kAccepted);
+  EXPECT_LT((x.nav.v_B - truth.nav.v_B).norm(), 0.15);
+  EXPECT_EQ(fusion.voxelMap().voxelCount(), 0u);  // rrxio does not use the range
+}
+
+TEST(RadarFusion, RadvioInsertsInliersInTheWorldAndInitialisesDepth) {
+  const FilterState truth = movingState(true);
+  FilterState x = truth;
+  RadarFusion fusion(RadarFusionConfig::preset("radvio"), truth.radar);
+  // a wall of points 5 m ahead of the radar (= body, identity extrinsics), 6 x 6 cm spacing
+  RadarScan scan;
+  for (int i = 0; i < 40; ++i) {
+    for (int j = 0; j < 40; ++j) {
+      scan.points.push_back(consistentPoint(truth, Vec3(5.0, -1.2 + 0.06 * i, -1.2 + 0.06 * j)));
+    }
+  }
+  const RadarScanReport rep = fusion.update(x, scan, Vec3::Zero());
+  EXPECT_EQ(rep.doppler.accepted, 1600);
+  EXPECT_GT(fusion.voxelMap().pointCount(), 1000u);
+  const Vec3 world_point = truth.nav.p_IB_I + truth.nav.q_IB * Vec3(5.0, 0.0, 0.0);
+  EXPECT_NE(fusion.voxelMap().find(world_point), nullptr);
+  // camera looking along body x (C z = B x, C x = -B y, C y = -B z), 0.1 m ahead of the body
+  x.camera.p_BS_B = Vec3(0.1, 0.0, 0.0);
+  Mat3 R_BC;
+  R_BC << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  x.camera.q_BS = Quat(R_BC);
+  const PinholeIntrinsics camera;
+  const auto d = fusion.featureDistances({Eigen::Vector2d(camera.cx, camera.cy)}, camera, x);
+  ASSERT_TRUE(d[0].has_value());
+  EXPECT_NEAR(*d[0], 4.9, 0.25);
+}
+
+TEST(RadarFusion, LockoutRecoveryFusesAConsistentScanTheGateWouldReject) {
+  // the state's radar rotation is 30° off with a confident covariance: every point is gated
+  FilterState truth = movingState(true);
+  FilterState x = truth;
+  x.radar.q_BS = truth.radar.q_BS * expQuat(Vec3(0.0, 30.0 * M_PI / 180.0, 0.0));
+  x.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel) = Mat3::Identity() * 1e-3;
+  x.P.block<3, 3>(x.layout.radarAtt(), x.layout.radarAtt()) = Mat3::Identity() * 1e-4;
+  const RadarScan scan = denseScan(truth, 30);
+
+  RadarFusionConfig plain = RadarFusionConfig::preset("radvio");
+  plain.doppler.gate_recovery = false;
+  FilterState x_plain = x;
+  const int plain_accepted =
+      RadarFusion(plain, truth.radar).update(x_plain, scan, Vec3::Zero()).doppler.accepted;
+  EXPECT_LT(plain_accepted, 10);
+
+  RadarFusion fusion(RadarFusionConfig::preset("radvio"), truth.radar);
+  const RadarScanReport rep = fusion.update(x, scan, Vec3::Zero());
+  EXPECT_TRUE(rep.doppler.gate_recovered);
+  EXPECT_GT(rep.doppler.accepted, 25);
+  // afterwards the state explains the scan; with the plain gate it still does not
+  auto rmsResidual = [&](const FilterState& s) {
+    double sum = 0.0;
+    for (const RadarPoint& p : scan.points) {
+      sum += std::pow(dopplerResidual(s, truth.radar, p.p_R.normalized(), p.v_r, Vec3::Zero()), 2);
+    }
+    return std::sqrt(sum / static_cast<double>(scan.points.size()));
+  };
+  EXPECT_LT(rmsResidual(x), 0.5 * rmsResidual(x_plain))
+      << rmsResidual(x) << " vs plain " << rmsResidual(x_plain);
+
+  // but a scan of random radial speeds (no consistent ego-velocity) is not recovered
+  RadarScan garbage = scan;
+  for (size_t i = 0; i < garbage.points.size(); ++i) {
+    garbage.points[i].v_r = 3.0 * std::sin(7.0 * static_cast<double>(i));
+  }
+  FilterState x2 = truth;
+  x2.P = x.P;
+  const RadarScanReport rg = fusion.update(x2, garbage, Vec3::Zero());
+  EXPECT_FALSE(rg.doppler.gate_recovered);
+}
+
+}  // namespace
+}  // namespace rvio::estimator::radar
