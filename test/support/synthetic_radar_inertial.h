@@ -41,7 +41,8 @@ struct SyntheticRadarInertial {
                                     Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ()));
     radar.p_BS_B = Eigen::Vector3d(0.1, 0.02, -0.05);
     for (uint64_t i = 0; i < 4000; ++i) {
-      landmarks_I.emplace_back(60.0 * (rng.uniform(i, 0) - 0.5), 60.0 * (rng.uniform(i, 1) - 0.5),
+      landmarks_I.emplace_back(60.0 * (rng.uniform(i, 0) - 0.5),
+                               60.0 * (rng.uniform(i, 1) - 0.5),
                                -3.0 + 9.0 * rng.uniform(i, 2));
     }
   }
@@ -54,9 +55,10 @@ struct SyntheticRadarInertial {
   }
   Eigen::Quaterniond attitude(double t) const {
     const double s = warp(t);
-    return Eigen::Quaterniond(Eigen::AngleAxisd(0.5 * std::sin(0.25 * s), Eigen::Vector3d::UnitZ()) *
-                              Eigen::AngleAxisd(0.1 * std::sin(0.7 * s), Eigen::Vector3d::UnitY()) *
-                              Eigen::AngleAxisd(0.15 * std::sin(0.9 * s), Eigen::Vector3d::UnitX()));
+    return Eigen::Quaterniond(
+        Eigen::AngleAxisd(0.5 * std::sin(0.25 * s), Eigen::Vector3d::UnitZ()) *
+        Eigen::AngleAxisd(0.1 * std::sin(0.7 * s), Eigen::Vector3d::UnitY()) *
+        Eigen::AngleAxisd(0.15 * std::sin(0.9 * s), Eigen::Vector3d::UnitX()));
   }
 
   TruthSample truth(double t) const {

@@ -13,8 +13,11 @@
 namespace rvio::estimator::radar {
 namespace {
 
-RadarPoint pointFor(const FilterState& x, const SensorExtrinsics& radar, const Vec3& p_R,
-                    const Vec3& omega_bar_B, double error = 0.0) {
+RadarPoint pointFor(const FilterState& x,
+                    const SensorExtrinsics& radar,
+                    const Vec3& p_R,
+                    const Vec3& omega_bar_B,
+                    double error = 0.0) {
   RadarPoint p;
   p.p_R = p_R;
   p.snr_db = 20.0;
@@ -54,8 +57,8 @@ TEST(DopplerUpdate, JacobianRowMatchesNumericalDerivativeOverTheWholeState) {
           },
           x.layout.dim());
       ASSERT_LT(test::maxAbsDiff(H, numeric), 1e-7)
-          << "radar block " << radar_block << " seed " << seed << "\nH       " << H
-          << "\nnumeric " << numeric;
+          << "radar block " << radar_block << " seed " << seed << "\nH       " << H << "\nnumeric "
+          << numeric;
     }
   }
 }
@@ -76,7 +79,8 @@ TEST(DopplerUpdate, OnePointAgreesWithTheGenericIekf) {
   options.chi2_threshold = 0.0;
   const Vec3 mu = scan.points[0].p_R.normalized();
   const UpdateResult res = iekfUpdate(
-      generic, Eigen::MatrixXd::Constant(1, 1, config.noise_variance),
+      generic,
+      Eigen::MatrixXd::Constant(1, 1, config.noise_variance),
       [&](const FilterState& s, Eigen::VectorXd& r, Eigen::MatrixXd& H) {
         Eigen::RowVectorXd row;
         r.resize(1);
@@ -138,7 +142,8 @@ TEST(DopplerUpdate, PreFilterAndBadPointsAreCounted) {
   nan_point.v_r = std::nan("");
   scan.points.push_back(nan_point);
   const FilterState before = x;
-  const DopplerScanStats stats = updateDopplerScan(x, scan, Vec3::Zero(), {}, DopplerUpdateConfig{});
+  const DopplerScanStats stats =
+      updateDopplerScan(x, scan, Vec3::Zero(), {}, DopplerUpdateConfig{});
   EXPECT_EQ(stats.filtered, 3);
   EXPECT_EQ(stats.accepted, 0);
   EXPECT_EQ(x.P, before.P);
@@ -154,7 +159,8 @@ TEST(DopplerUpdate, TwoPointScanShrinksVelocityCovarianceAlongTheirBearings) {
   scan.points.push_back(pointFor(x, x.radar, 6.0 * a, Vec3::Zero(), 0.02));
   scan.points.push_back(pointFor(x, x.radar, 8.0 * b, Vec3::Zero(), -0.01));
   const Mat3 before = x.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel);
-  const DopplerScanStats stats = updateDopplerScan(x, scan, Vec3::Zero(), {}, DopplerUpdateConfig{});
+  const DopplerScanStats stats =
+      updateDopplerScan(x, scan, Vec3::Zero(), {}, DopplerUpdateConfig{});
   ASSERT_EQ(stats.accepted, 2);
   const Mat3 after = x.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel);
   for (const Vec3& mu : {a, b}) {

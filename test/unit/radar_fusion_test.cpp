@@ -115,8 +115,9 @@ RadarScan denseScan(const FilterState& truth, int n) {
     const double az = (-50.0 + 100.0 * i / n) * M_PI / 180.0;
     const double el = (-30.0 + 60.0 * ((i * 7) % n) / n) * M_PI / 180.0;
     scan.points.push_back(consistentPoint(
-        truth, (3.0 + 0.2 * i) *
-                   Vec3(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el))));
+        truth,
+        (3.0 + 0.2 * i) *
+            Vec3(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el))));
   }
   return scan;
 }

@@ -15,11 +15,13 @@ Eigen::Matrix3d expSo3(const Eigen::Vector3d& phi) {
 TEST(RadarGeometry, RadarVelocityMatchesFiniteDifferenceOfRadarPosition) {
   const Eigen::Quaterniond q_BR(Eigen::AngleAxisd(0.8, Eigen::Vector3d(0.2, 1, -0.4).normalized()));
   const Eigen::Vector3d p_BR_B(0.12, -0.05, 0.3);
-  const Eigen::Matrix3d R0 = Eigen::AngleAxisd(-1.1, Eigen::Vector3d(1, 0.3, 0.5).normalized())
-                                 .toRotationMatrix();
+  const Eigen::Matrix3d R0 =
+      Eigen::AngleAxisd(-1.1, Eigen::Vector3d(1, 0.3, 0.5).normalized()).toRotationMatrix();
   const Eigen::Vector3d p0(3, -2, 1), v_I(1.5, -0.7, 0.4), w_B(0.9, -1.3, 2.1);
   // body: p_IB(t) = p0 + v_I t, R_IB(t) = R0 Exp(ω_B t); radar origin p_IR(t) = p_IB + R_IB p_BR_B
-  auto p_IR = [&](double t) -> Eigen::Vector3d { return p0 + v_I * t + R0 * expSo3(w_B * t) * p_BR_B; };
+  auto p_IR = [&](double t) -> Eigen::Vector3d {
+    return p0 + v_I * t + R0 * expSo3(w_B * t) * p_BR_B;
+  };
   const double h = 1e-6;
   const Eigen::Vector3d v_fd_I = (p_IR(h) - p_IR(-h)) / (2 * h);
   const Eigen::Vector3d v_fd_R = (R0 * q_BR.toRotationMatrix()).transpose() * v_fd_I;
@@ -41,7 +43,7 @@ TEST(RadarGeometry, DopplerWrapsIntoNyquistInterval) {
   EXPECT_NEAR(wrapDoppler(5.0, vmax), -2.99, 1e-12);
   EXPECT_NEAR(wrapDoppler(-2.0, vmax), -2.0, 1e-12);
   EXPECT_NEAR(wrapDoppler(11.4, vmax), 11.4 - 7.99, 1e-12);
-  EXPECT_NEAR(wrapDoppler(vmax, vmax), -vmax, 1e-12);   // [−v_max, v_max)
+  EXPECT_NEAR(wrapDoppler(vmax, vmax), -vmax, 1e-12);  // [−v_max, v_max)
   EXPECT_NEAR(wrapDoppler(-vmax, vmax), -vmax, 1e-12);
   for (double v = -20; v < 20; v += 0.37) {
     const double w = wrapDoppler(v, vmax);

@@ -25,8 +25,10 @@ double rotationErrorDeg(const Quat& a, const Quat& b) {
   return logQuat(a.conjugate() * b).norm() * 180.0 / M_PI;
 }
 
-RunResult run(const test::SyntheticRadarInertial& world, const RadarFusionConfig& rc,
-              const SensorExtrinsics& radar_prior, double duration_s) {
+RunResult run(const test::SyntheticRadarInertial& world,
+              const RadarFusionConfig& rc,
+              const SensorExtrinsics& radar_prior,
+              double duration_s) {
   FilterConfig fc;
   fc.max_features = 0;
   fc.radar_block = rc.estimate_extrinsics;
@@ -66,8 +68,11 @@ TEST(RadarInertialRun, RioKeepsDriftSmall) {
   const test::SyntheticRadarInertial world(21);
   const RunResult r = run(world, RadarFusionConfig::preset("rio"), world.radar, 120.0);
   std::printf("rio: path %.1f m, final error %.3f m (%.2f %%), accepted %ld gated %ld\n",
-              r.path_length_m, r.final_error_m, 100.0 * r.final_error_m / r.path_length_m,
-              r.counters.points_accepted, r.counters.points_gated);
+              r.path_length_m,
+              r.final_error_m,
+              100.0 * r.final_error_m / r.path_length_m,
+              r.counters.points_accepted,
+              r.counters.points_gated);
   EXPECT_GT(r.path_length_m, 200.0);
   EXPECT_LT(r.final_error_m / r.path_length_m, 0.01);
   EXPECT_LT(r.counters.points_gated, r.counters.points_accepted / 20);
@@ -79,8 +84,11 @@ TEST(RadarInertialRun, RrxioVelocityUpdatesWorkOnTheSameStream) {
   world.outlier_share = 0.2;
   const RunResult r = run(world, RadarFusionConfig::preset("rrxio"), world.radar, 60.0);
   std::printf("rrxio: path %.1f m, final error %.3f m (%.2f %%), velocity updates %ld/%ld\n",
-              r.path_length_m, r.final_error_m, 100.0 * r.final_error_m / r.path_length_m,
-              r.counters.velocity_updates_accepted, r.counters.scans);
+              r.path_length_m,
+              r.final_error_m,
+              100.0 * r.final_error_m / r.path_length_m,
+              r.counters.velocity_updates_accepted,
+              r.counters.scans);
   EXPECT_GT(r.counters.velocity_updates_accepted, r.counters.scans * 9 / 10);
   EXPECT_LT(r.final_error_m / r.path_length_m, 0.01);
 }

@@ -24,8 +24,12 @@ AnalyticPlane wallAtX(double x, double reflectivity = 1.0) {
   return p;
 }
 
-RadarScan scanOnce(const RadarParams& params, const RayCaster& world, const BodyMotion& motion = {},
-                   const SensorExtrinsics& T_BR = {}, uint64_t seed = 1, uint64_t index = 0) {
+RadarScan scanOnce(const RadarParams& params,
+                   const RayCaster& world,
+                   const BodyMotion& motion = {},
+                   const SensorExtrinsics& T_BR = {},
+                   uint64_t seed = 1,
+                   uint64_t index = 0) {
   return RadarModel(params, T_BR, seed).scan(0, index, motion, world);
 }
 
@@ -38,7 +42,8 @@ TEST(RadarModel, WallPatchGivesExpectedRangeBinAndBearingCell) {
   ASSERT_EQ(scan.points.size(), 1u);  // one patch, one range-Doppler cell, one target
   const RadarPoint& p = scan.points[0];
   const double bin = 2.0 / params.angle_fft_bins;
-  EXPECT_NEAR(p.p_R.norm(), std::lround(range / params.range_resolution_m) * params.range_resolution_m,
+  EXPECT_NEAR(p.p_R.norm(),
+              std::lround(range / params.range_resolution_m) * params.range_resolution_m,
               1e-12);
   EXPECT_NEAR(bearingOf(p).y(), std::lround(std::sin(az) / bin) * bin, 1e-12);
   EXPECT_NEAR(bearingOf(p).z(), 0.0, 1e-12);
@@ -76,7 +81,7 @@ void expectWallDoppler(double speed, double expected_boresight) {
     EXPECT_LE(err, 0.5 * std::abs(v_hi - v_lo) + 0.5 * dv + 1e-9) << "range " << r;
     EXPECT_LE(std::abs(p.v_r), params.v_max_mps + 1e-12);
     EXPECT_NEAR(std::remainder(p.v_r, dv), 0.0, 1e-9);  // on the Doppler grid
-    if (r < D + dr) {  // the cell straight ahead
+    if (r < D + dr) {                                   // the cell straight ahead
       saw_boresight = true;
       EXPECT_NEAR(p.v_r, expected_boresight, 0.5 * dv + 0.01);
     }
@@ -353,8 +358,8 @@ TEST(RadarModel, RayGridCoversTheFieldOfViewFinerThanTheAngleGrid) {
   // rays_per_bin² rays per angle bin: the count scales with it
   RadarParams coarse = params;
   coarse.rays_per_bin = 1;
-  const double ratio = double(model.rayDirections_R().size()) /
-                       RadarModel(coarse, {}, 1).rayDirections_R().size();
+  const double ratio =
+      double(model.rayDirections_R().size()) / RadarModel(coarse, {}, 1).rayDirections_R().size();
   EXPECT_NEAR(ratio, 4.0, 0.2);
 }
 

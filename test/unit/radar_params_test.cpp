@@ -79,8 +79,7 @@ TEST(RadarParams, BadSettingsGetAClearError) {
             std::string::npos);
   EXPECT_NE(errorOf("radar:\n  v_max: 3\n").find("'radar.v_max' is not a known key"),
             std::string::npos);
-  EXPECT_NE(errorOf("radar:\n  max_points: many\n").find("expected an integer"),
-            std::string::npos);
+  EXPECT_NE(errorOf("radar:\n  max_points: many\n").find("expected an integer"), std::string::npos);
   // two problems, both reported
   const std::string both = errorOf("radar:\n  v_max_mps: 0\n  fov_az_deg: -1\n");
   EXPECT_NE(both.find("v_max_mps"), std::string::npos);

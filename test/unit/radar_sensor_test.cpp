@@ -38,12 +38,14 @@ Recorder hoverAndRecord(const scenes::SceneXml& scene, double seconds, uint64_t 
       std::vector<Eigen::Vector3d>{Eigen::Vector3d(0, 0, 1.5)}, opt);
   Simulation sim(world, traj);
   Recorder rec;
-  sim.add(std::make_unique<RadarSensor>(
-      *world, sensors::RadarParams(), seed,
-      [&rec](const RadarScan& s, const sensors::RadarScanStats& st) {
-        rec.scans.push_back(s);
-        rec.stats.push_back(st);
-      }));
+  sim.add(
+      std::make_unique<RadarSensor>(*world,
+                                    sensors::RadarParams(),
+                                    seed,
+                                    [&rec](const RadarScan& s, const sensors::RadarScanStats& st) {
+                                      rec.scans.push_back(s);
+                                      rec.stats.push_back(st);
+                                    }));
   sim.runUntil(static_cast<TimeNs>(seconds * kNsPerSecond));
   return rec;
 }
@@ -98,12 +100,12 @@ TEST(RadarSensor, DarknessLeavesScansByteIdentical) {
 
 TEST(RadarSensor, RadarSiteIsTheMountedExtrinsics) {
   installMujocoHandlers();
-  auto world = std::make_shared<const WorldModel>(wallScene(true), QuadrotorParams{}, SensorMounts{});
+  auto world =
+      std::make_shared<const WorldModel>(wallScene(true), QuadrotorParams{}, SensorMounts{});
   MjDataPtr data = makeData(world->model());
   mj_forward(world->model(), data.get());
   const BodyTruth truth = readBodyTruth(*world, data.get(), 0);
-  const Eigen::Vector3d expected =
-      truth.p_IB_I + truth.q_IB * world->mounts().radar0.p_BS_B;
+  const Eigen::Vector3d expected = truth.p_IB_I + truth.q_IB * world->mounts().radar0.p_BS_B;
   const int site = world->radar0SiteId();
   const Eigen::Map<const Eigen::Vector3d> site_pos(data->site_xpos + 3 * site);
   EXPECT_LT((site_pos - expected).norm(), 1e-9);

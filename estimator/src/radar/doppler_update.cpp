@@ -18,19 +18,25 @@ struct SparseRows {
 };
 
 SparseRows sparseRowsOf(const StateLayout& l) {
-  if (l.has_radar) return {{StateLayout::kVel, StateLayout::kGyrBias, l.radarPos(), l.radarAtt()}, 4};
+  if (l.has_radar)
+    return {{StateLayout::kVel, StateLayout::kGyrBias, l.radarPos(), l.radarAtt()}, 4};
   return {{StateLayout::kVel, StateLayout::kGyrBias, -1, -1}, 2};
 }
 
-DopplerModelInput modelInput(const FilterState& x, const SensorExtrinsics& fixed_radar,
+DopplerModelInput modelInput(const FilterState& x,
+                             const SensorExtrinsics& fixed_radar,
                              const Eigen::Vector3d& omega_bar_B) {
   const SensorExtrinsics& radar = x.layout.has_radar ? x.radar : fixed_radar;
   return {x.nav.v_B, x.nav.gyr_bias, omega_bar_B, radar.p_BS_B, radar.q_BS};
 }
 
 // h at x̂ ⊞ e restricted to the sparse entries, and its Jacobian there.
-double residualAt(DopplerModelInput in, const Vec12& e, int blocks, const Eigen::Vector3d& mu,
-                  double v_r, Row12& h) {
+double residualAt(DopplerModelInput in,
+                  const Vec12& e,
+                  int blocks,
+                  const Eigen::Vector3d& mu,
+                  double v_r,
+                  Row12& h) {
   in.v_B += e.segment<3>(0);
   in.b_g += e.segment<3>(3);
   if (blocks == 4) {
@@ -42,6 +48,16 @@ double residualAt(DopplerModelInput in, const Vec12& e, int blocks, const Eigen:
   h << J.d_v_B, J.d_b_g, J.d_p_BR_B, J.d_theta_BR;
   if (blocks == 2) h.tail<6>().setZero();
   return r;
+}
+
+// Applies the correction of the entries h depends on (the next point is linearised there).
+void applySparse(FilterState& x, const SparseRows& rows, const Eigen::VectorXd& e) {
+  x.nav.v_B += e.segment<3>(StateLayout::kVel);
+  x.nav.gyr_bias += e.segment<3>(StateLayout::kGyrBias);
+  if (rows.blocks == 4) {
+    x.radar.p_BS_B += e.segment<3>(rows.offset[2]);
+    x.radar.q_BS = (x.radar.q_BS * expQuat(e.segment<3>(rows.offset[3]))).normalized();
+  }
 }
 
 // Gathers the covariance of the sparse entries.
@@ -56,7 +72,8 @@ Eigen::Matrix<double, 12, 12> sparseCovariance(const Eigen::MatrixXd& P, const S
 }
 
 // The lock-out test of the header: which points to fuse without the gate (empty: none).
-std::vector<bool> lockoutRecovery(const FilterState& x, const RadarScan& scan,
+std::vector<bool> lockoutRecovery(const FilterState& x,
+                                  const RadarScan& scan,
                                   const Eigen::Vector3d& omega_bar_B,
                                   const SensorExtrinsics& fixed_radar,
                                   const DopplerUpdateConfig& config) {
@@ -68,8 +85,8 @@ std::vector<bool> lockoutRecovery(const FilterState& x, const RadarScan& scan,
   for (const RadarPoint& point : scan.points) {
     if (!config.filter.accepts(point)) continue;
     Row12 h;
-    const double r = residualAt(prior, Vec12::Zero(), rows.blocks, point.p_R.normalized(),
-                                point.v_r, h);
+    const double r =
+        residualAt(prior, Vec12::Zero(), rows.blocks, point.p_R.normalized(), point.v_r, h);
     ++valid;
     gated += r * r / (h * c * h.transpose() + config.noise_variance) > config.chi2_gate;
   }
@@ -85,13 +102,16 @@ std::vector<bool> lockoutRecovery(const FilterState& x, const RadarScan& scan,
 
 }  // namespace
 
-double dopplerResidual(const FilterState& x, const SensorExtrinsics& fixed_radar,
-                       const Eigen::Vector3d& mu_R, double v_r, const Eigen::Vector3d& omega_bar_B,
+double dopplerResidual(const FilterState& x,
+                       const SensorExtrinsics& fixed_radar,
+                       const Eigen::Vector3d& mu_R,
+                       double v_r,
+                       const Eigen::Vector3d& omega_bar_B,
                        Eigen::RowVectorXd* H) {
   const SparseRows rows = sparseRowsOf(x.layout);
   Row12 h;
-  const double r = residualAt(modelInput(x, fixed_radar, omega_bar_B), Vec12::Zero(), rows.blocks,
-                              mu_R, v_r, h);
+  const double r =
+      residualAt(modelInput(x, fixed_radar, omega_bar_B), Vec12::Zero(), rows.blocks, mu_R, v_r, h);
   if (H != nullptr) {
     H->setZero(x.layout.dim());
     for (int b = 0; b < rows.blocks; ++b) H->segment<3>(rows.offset[b]) = h.segment<3>(3 * b);
@@ -99,7 +119,8 @@ double dopplerResidual(const FilterState& x, const SensorExtrinsics& fixed_radar
   return r;
 }
 
-DopplerScanStats updateDopplerScan(FilterState& x, const RadarScan& scan,
+DopplerScanStats updateDopplerScan(FilterState& x,
+                                   const RadarScan& scan,
                                    const Eigen::Vector3d& omega_bar_B,
                                    const SensorExtrinsics& fixed_radar,
                                    const DopplerUpdateConfig& config) {
@@ -136,7 +157,8 @@ DopplerScanStats updateDopplerScan(FilterState& x, const RadarScan& scan,
         pht.noalias() += P.middleCols<3>(rows.offset[b]) * h.segment<3>(3 * b).transpose();
       }
       Vec12 pht_sparse = Vec12::Zero();
-      for (int b = 0; b < rows.blocks; ++b) pht_sparse.segment<3>(3 * b) = pht.segment<3>(rows.offset[b]);
+      for (int b = 0; b < rows.blocks; ++b)
+        pht_sparse.segment<3>(3 * b) = pht.segment<3>(rows.offset[b]);
       s = h.head(n).dot(pht_sparse.head(n)) + config.noise_variance;
       nu = r - h.head(n).dot(e.head(n));
       if (!std::isfinite(s) || !std::isfinite(nu) || !(s > 0.0)) {
@@ -158,13 +180,17 @@ DopplerScanStats updateDopplerScan(FilterState& x, const RadarScan& scan,
     }
     // accept: the full correction, the mean, and P ← P − pht phtᵀ / s
     e_full = -pht * (nu / s);
-    x.applyDelta(e_full);
+    applySparse(x, rows, e_full);
     P.noalias() -= pht * (pht.transpose() / s);
     e_scan += e_full;
     ++stats.accepted;
     stats.inliers.push_back(static_cast<int>(k));
   }
   if (stats.accepted > 0) {
+    // the entries h does not depend on get the summed correction once (see the header)
+    Eigen::VectorXd rest = e_scan;
+    for (int b = 0; b < rows.blocks; ++b) rest.segment<3>(rows.offset[b]).setZero();
+    x.applyDelta(rest);
     applyReset(x, e_scan, P);
     x.symmetrize();
   }

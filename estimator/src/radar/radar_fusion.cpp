@@ -6,9 +6,12 @@ namespace rvio::estimator::radar {
 
 std::string toString(RadarMode mode) {
   switch (mode) {
-    case RadarMode::kOff: return "off";
-    case RadarMode::kDopplerPerPoint: return "doppler";
-    case RadarMode::kEgoVelocity: return "ego_velocity";
+    case RadarMode::kOff:
+      return "off";
+    case RadarMode::kDopplerPerPoint:
+      return "doppler";
+    case RadarMode::kEgoVelocity:
+      return "ego_velocity";
   }
   return "unknown";
 }
@@ -52,6 +55,7 @@ void readRadarFusionConfig(config::MapReader& r, RadarFusionConfig& c) {
     c.time_offset_ns = secondsToNs(offset_s);
   }
   r.optional("velocity_chi2_gate", c.velocity_chi2_gate, nonNegative());
+  r.optional("voxel_prune_stride_m", c.prune_stride_m, nonNegative());
 
   config::MapReader d = r.map("doppler");
   d.optional("noise_variance", c.doppler.noise_variance, positive());
@@ -95,7 +99,8 @@ void readRadarFusionConfig(config::MapReader& r, RadarFusionConfig& c) {
 RadarFusion::RadarFusion(RadarFusionConfig config, SensorExtrinsics radar_prior)
     : config_(std::move(config)), radar_prior_(radar_prior), map_(config_.voxel_map) {}
 
-RadarScanReport RadarFusion::update(FilterState& x, const RadarScan& scan,
+RadarScanReport RadarFusion::update(FilterState& x,
+                                    const RadarScan& scan,
                                     const Eigen::Vector3d& omega_bar_B) {
   RadarScanReport report;
   if (config_.mode == RadarMode::kOff) return report;
@@ -117,8 +122,10 @@ RadarScanReport RadarFusion::update(FilterState& x, const RadarScan& scan,
   return report;
 }
 
-void RadarFusion::fuseEgoVelocity(FilterState& x, const RadarScan& scan,
-                                  const Eigen::Vector3d& omega_bar_B, RadarScanReport& report) {
+void RadarFusion::fuseEgoVelocity(FilterState& x,
+                                  const RadarScan& scan,
+                                  const Eigen::Vector3d& omega_bar_B,
+                                  RadarScanReport& report) {
   report.ego_velocity = estimateEgoVelocity(scan, config_.ego_velocity);
   const EgoVelocityEstimate& ego = report.ego_velocity;
   if (!ego.usable()) {
@@ -126,14 +133,15 @@ void RadarFusion::fuseEgoVelocity(FilterState& x, const RadarScan& scan,
     return;
   }
   const SensorExtrinsics& radar = x.layout.has_radar ? x.radar : radar_prior_;
-  const BodyVelocity body = bodyVelocityFromRadar(ego.v_R, ego.P_R, radar.q_BS, radar.p_BS_B,
-                                                  omega_bar_B - x.nav.gyr_bias);
+  const BodyVelocity body = bodyVelocityFromRadar(
+      ego.v_R, ego.P_R, radar.q_BS, radar.p_BS_B, omega_bar_B - x.nav.gyr_bias);
   IekfOptions options;
   options.max_iterations = 1;  // linear
   options.chi2_threshold = config_.velocity_chi2_gate;
   const int dim = x.layout.dim();
   const UpdateResult result = iekfUpdate(
-      x, body.P_B,
+      x,
+      body.P_B,
       [&](const FilterState& s, VecX& r, MatX& H) {
         r = s.nav.v_B - body.v_B;
         H.setZero(3, dim);
@@ -149,18 +157,24 @@ void RadarFusion::fuseEgoVelocity(FilterState& x, const RadarScan& scan,
   }
 }
 
-int RadarFusion::insertInliers(const FilterState& x, const RadarScan& scan,
+int RadarFusion::insertInliers(const FilterState& x,
+                               const RadarScan& scan,
                                const std::vector<int>& inliers) {
   const SensorExtrinsics& radar = x.layout.has_radar ? x.radar : radar_prior_;
   const Eigen::Matrix3d R_IB = x.nav.q_IB.toRotationMatrix();
   const Eigen::Matrix3d R_IR = R_IB * radar.q_BS.toRotationMatrix();
   const Eigen::Vector3d p_IR_I = x.nav.p_IB_I + R_IB * radar.p_BS_B;
   for (int i : inliers) map_.insert(p_IR_I + R_IR * scan.points[static_cast<size_t>(i)].p_R);
+  if (last_prune_p_IB_I_ && (x.nav.p_IB_I - *last_prune_p_IB_I_).norm() < config_.prune_stride_m) {
+    return 0;
+  }
+  last_prune_p_IB_I_ = x.nav.p_IB_I;
   return static_cast<int>(map_.pruneFarFrom(x.nav.p_IB_I));
 }
 
 std::vector<std::optional<double>> RadarFusion::featureDistances(
-    const std::vector<Eigen::Vector2d>& pixels, const PinholeIntrinsics& camera,
+    const std::vector<Eigen::Vector2d>& pixels,
+    const PinholeIntrinsics& camera,
     const FilterState& x) {
   if (!config_.voxel_depth_init) return std::vector<std::optional<double>>(pixels.size());
   CameraPose pose;

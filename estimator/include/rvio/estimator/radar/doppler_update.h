@@ -10,8 +10,10 @@
 //
 // The iteration is the same as update/iekf_update.h but exploits the sparsity of H: only the
 // 12 entries h depends on are re-linearised, P Hᵀ is a gather of 12 columns and P⁺ = P − K S Kᵀ
-// a rank-1 downdate. The covariance reset (Jr of the rotation corrections) is applied once per
-// scan with the summed correction, which agrees with per-point resets to first order.
+// a rank-1 downdate. Those 12 entries take each point's correction at once (the next point is
+// linearised there); every other entry (position, attitude, features: h does not depend on them)
+// and the covariance reset (Jr of the rotation corrections) take the scan's summed correction
+// once, which agrees with per-point application to first order in the (small) corrections.
 //
 // Gate lock-out recovery (our addition, switchable): a per-point gate cannot tell "this point is
 // an outlier" from "the state is wrong" (e.g. a radar rotation prior 80° off with a confident
@@ -47,21 +49,25 @@ struct DopplerScanStats {
   int points = 0;    ///< in the scan
   int filtered = 0;  ///< rejected by the pre-filter
   int accepted = 0;
-  int gated = 0;     ///< rejected by the χ² gate
-  int failed = 0;    ///< numeric failure (non-finite, S ≤ 0)
+  int gated = 0;                ///< rejected by the χ² gate
+  int failed = 0;               ///< numeric failure (non-finite, S ≤ 0)
   bool gate_recovered = false;  ///< the lock-out recovery fused REVE inliers ungated
-  std::vector<int> inliers;  ///< indices of the accepted points, in cloud order
+  std::vector<int> inliers;     ///< indices of the accepted points, in cloud order
 };
 
 /// Residual r = h(x) − v_r of one point and its Jacobian row (layout-sized) at state x. The
 /// radar extrinsics come from the state when it has the radar block, else from `fixed_radar`.
-double dopplerResidual(const FilterState& x, const SensorExtrinsics& fixed_radar,
-                       const Eigen::Vector3d& mu_R, double v_r, const Eigen::Vector3d& omega_bar_B,
+double dopplerResidual(const FilterState& x,
+                       const SensorExtrinsics& fixed_radar,
+                       const Eigen::Vector3d& mu_R,
+                       double v_r,
+                       const Eigen::Vector3d& omega_bar_B,
                        Eigen::RowVectorXd* H = nullptr);
 
 /// Runs the per-point updates of one scan on x (mean and covariance). omega_bar_B is the raw gyro
 /// at mid-chirp; the state must already be propagated to that time.
-DopplerScanStats updateDopplerScan(FilterState& x, const RadarScan& scan,
+DopplerScanStats updateDopplerScan(FilterState& x,
+                                   const RadarScan& scan,
                                    const Eigen::Vector3d& omega_bar_B,
                                    const SensorExtrinsics& fixed_radar,
                                    const DopplerUpdateConfig& config);

@@ -38,6 +38,9 @@ struct RadarFusionConfig {
   bool estimate_extrinsics = true;
   bool voxel_depth_init = true;  ///< insert inliers in the voxel map, initialise feature depth
   VoxelMapConfig voxel_map;
+  /// Prune the map only after the body moved this far since the last pruning: a pass over every
+  /// voxel each scan (as RadVIO does) costs more than the Doppler updates of a scan.
+  double prune_stride_m = 0.5;
   TimeNs time_offset_ns = 0;  ///< added to radar stamps to get IMU time
 
   /// The radar part of the named configuration: "rio", "vio", "radvio" or "rrxio".
@@ -50,9 +53,9 @@ void readRadarFusionConfig(config::MapReader& reader, RadarFusionConfig& config)
 
 /// What one scan did.
 struct RadarScanReport {
-  bool processed = false;  ///< false for kOff
-  DopplerScanStats doppler;  ///< kDopplerPerPoint
-  EgoVelocityEstimate ego_velocity;  ///< kEgoVelocity
+  bool processed = false;                       ///< false for kOff
+  DopplerScanStats doppler;                     ///< kDopplerPerPoint
+  EgoVelocityEstimate ego_velocity;             ///< kEgoVelocity
   std::optional<UpdateStatus> velocity_update;  ///< kEgoVelocity, when the estimate was usable
   int voxels_pruned = 0;
 };
@@ -93,7 +96,9 @@ class RadarFusion {
   const VoxelMap& voxelMap() const { return map_; }
 
  private:
-  void fuseEgoVelocity(FilterState& x, const RadarScan& scan, const Eigen::Vector3d& omega_bar_B,
+  void fuseEgoVelocity(FilterState& x,
+                       const RadarScan& scan,
+                       const Eigen::Vector3d& omega_bar_B,
                        RadarScanReport& report);
   int insertInliers(const FilterState& x, const RadarScan& scan, const std::vector<int>& inliers);
 
@@ -101,6 +106,7 @@ class RadarFusion {
   SensorExtrinsics radar_prior_;
   VoxelMap map_;
   RadarCounters counters_;
+  std::optional<Eigen::Vector3d> last_prune_p_IB_I_;
 };
 
 }  // namespace rvio::estimator::radar
