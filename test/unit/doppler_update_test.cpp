@@ -114,6 +114,7 @@ TEST(DopplerUpdate, NoiseFreeScanGivesZeroInnovationAndLeavesTheTruthAlone) {
 
 TEST(DopplerUpdate, InjectedOutliersAreGated) {
   FilterState x = test::randomState(5, true, 13);
+  x.P = 1e-3 * Eigen::MatrixXd::Identity(x.layout.dim(), x.layout.dim());  // a settled filter
   const FilterState truth = x;
   const Vec3 omega(0.1, 0.2, -0.1);
   RadarScan scan;
