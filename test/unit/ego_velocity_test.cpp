@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 
 #include "rvio/sensors/random.h"
 
@@ -150,6 +151,49 @@ TEST(EgoVelocity, BodyVelocityInvertsTheRadarKinematics) {
   EXPECT_NEAR(b.P_B.trace(), 0.06, 1e-12);
   const Eigen::Matrix3d R = x.q_BR.toRotationMatrix();
   EXPECT_LT((b.P_B - R * P_R * R.transpose()).norm(), 1e-15);
+}
+
+}  // namespace
+}  // namespace rvio::estimator::radar
+
+namespace rvio::estimator::radar {
+namespace {
+
+// With noisy bearings (what ODR models) the ODR refinement should beat plain least squares on
+// average over many scans.
+TEST(EgoVelocity, OdrBeatsLeastSquaresWithNoisyBearings) {
+  const sensors::RandomStream rng(5, "odr_bearing_noise");
+  const Vector3d v_R(3.0, 1.2, -0.8);
+  double err_odr = 0.0, err_lsq = 0.0;
+  EgoVelocityConfig with_odr, without_odr;
+  without_odr.use_odr = false;
+  int n = 0;
+  for (uint64_t k = 0; k < 60; ++k) {
+    ScanSpec spec;
+    spec.seed = 100 + k;
+    spec.outlier_share = 0.0;
+    spec.sigma_v_r = 0.03;
+    RadarScan scan = syntheticScan(v_R, spec);
+    for (size_t i = 0; i < scan.points.size(); ++i) {  // 2° bearing noise after the Doppler
+      const Vector3d axis(
+          rng.normal(1000 * k + i, 0), rng.normal(1000 * k + i, 1), rng.normal(1000 * k + i, 2));
+      scan.points[i].p_R = Eigen::AngleAxisd(2.0 * M_PI / 180.0 * axis.norm(), axis.normalized()) *
+                           scan.points[i].p_R;
+    }
+    const EgoVelocityEstimate a = estimateEgoVelocity(scan, with_odr);
+    const EgoVelocityEstimate b = estimateEgoVelocity(scan, without_odr);
+    if (!a.usable() || !b.usable()) continue;
+    ASSERT_TRUE(a.odr_used);
+    err_odr += (a.v_R - v_R).squaredNorm();
+    err_lsq += (b.v_R - v_R).squaredNorm();
+    ++n;
+  }
+  ASSERT_GT(n, 50);
+  std::printf("RMS error over %d scans: ODR %.4f m/s, LSQ %.4f m/s\n",
+              n,
+              std::sqrt(err_odr / n),
+              std::sqrt(err_lsq / n));
+  EXPECT_LT(err_odr, err_lsq);
 }
 
 }  // namespace
