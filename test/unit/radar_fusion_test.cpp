@@ -205,3 +205,40 @@ TEST(RadarFusion, LockoutRecoveryFusesAConsistentScanTheGateWouldReject) {
 
 }  // namespace
 }  // namespace rvio::estimator::radar
+
+namespace rvio::estimator::radar {
+namespace {
+
+TEST(RadarFusion, FeatureDistanceByBearingMatchesThePixelQuery) {
+  FilterState x(StateLayout(0, true));
+  x.P = Eigen::MatrixXd::Identity(x.layout.dim(), x.layout.dim()) * 1e-4;
+  x.nav.v_B = Vec3(1.0, 0.0, 0.0);
+  Mat3 R_BC;
+  R_BC << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  x.camera.q_BS = Quat(R_BC);
+  RadarFusion fusion(RadarFusionConfig::preset("radvio"), x.radar);
+  RadarScan scan;
+  for (int i = 0; i < 40; ++i) {
+    for (int j = 0; j < 40; ++j) {
+      RadarPoint p;
+      p.p_R = Vec3(6.0, -1.2 + 0.06 * i, -1.2 + 0.06 * j);
+      p.v_r = -p.p_R.normalized().dot(x.nav.v_B);
+      scan.points.push_back(p);
+    }
+  }
+  fusion.update(x, scan, Vec3::Zero());
+  const PinholeIntrinsics camera;
+  const auto straight = fusion.featureDistance(x, Vec3::UnitZ(), camera);
+  ASSERT_TRUE(straight.has_value());
+  EXPECT_NEAR(*straight, 6.0, 0.25);
+  const Vec3 up_left = Vec3(-0.1, -0.1, 1.0).normalized();
+  const auto d = fusion.featureDistance(x, up_left, camera);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_NEAR(*d, 6.0 / up_left.z(), 0.25);
+  EXPECT_FALSE(fusion.featureDistance(x, -Vec3::UnitZ(), camera).has_value());  // behind
+  RadarFusion off(RadarFusionConfig::preset("rio"), x.radar);
+  EXPECT_FALSE(off.featureDistance(x, Vec3::UnitZ(), camera).has_value());
+}
+
+}  // namespace
+}  // namespace rvio::estimator::radar

@@ -96,6 +96,14 @@ void readRadarFusionConfig(config::MapReader& r, RadarFusionConfig& c) {
   e.finish();
 }
 
+namespace {
+
+CameraPose cameraPose(const FilterState& x) {
+  return {x.nav.q_IB * x.camera.q_BS, x.nav.p_IB_I + x.nav.q_IB * x.camera.p_BS_B};
+}
+
+}  // namespace
+
 RadarFusion::RadarFusion(RadarFusionConfig config, SensorExtrinsics radar_prior)
     : config_(std::move(config)), radar_prior_(radar_prior), map_(config_.voxel_map) {}
 
@@ -105,6 +113,7 @@ RadarScanReport RadarFusion::update(FilterState& x,
   RadarScanReport report;
   if (config_.mode == RadarMode::kOff) return report;
   report.processed = true;
+  depth_query_.reset();  // the map is about to change
   ++counters_.scans;
   counters_.points += static_cast<long>(scan.points.size());
   if (config_.mode == RadarMode::kEgoVelocity) {
@@ -177,10 +186,21 @@ std::vector<std::optional<double>> RadarFusion::featureDistances(
     const PinholeIntrinsics& camera,
     const FilterState& x) {
   if (!config_.voxel_depth_init) return std::vector<std::optional<double>>(pixels.size());
-  CameraPose pose;
-  pose.q_IC = x.nav.q_IB * x.camera.q_BS;
-  pose.p_IC_I = x.nav.p_IB_I + x.nav.q_IB * x.camera.p_BS_B;
-  return map_.initialDistances(pixels, camera, pose);
+  depth_query_.reset();
+  return map_.initialDistances(pixels, camera, cameraPose(x));
+}
+
+std::optional<double> RadarFusion::featureDistance(const FilterState& x,
+                                                   const Eigen::Vector3d& bearing_C,
+                                                   const PinholeIntrinsics& camera) {
+  if (!config_.voxel_depth_init || bearing_C.z() <= 1e-9) return std::nullopt;
+  if (!depth_query_ || depth_query_t_ns_ != x.t_ns) {
+    depth_query_.emplace(map_, camera, cameraPose(x));
+    depth_query_t_ns_ = x.t_ns;
+  }
+  const Eigen::Vector2d pixel(camera.fx * bearing_C.x() / bearing_C.z() + camera.cx,
+                              camera.fy * bearing_C.y() / bearing_C.z() + camera.cy);
+  return depth_query_->distanceAt(pixel);
 }
 
 }  // namespace rvio::estimator::radar

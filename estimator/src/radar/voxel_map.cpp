@@ -5,21 +5,6 @@
 #include <limits>
 
 namespace rvio::estimator::radar {
-namespace {
-
-// Projected footprint of one voxel in the image.
-struct Footprint {
-  VoxelKey key;
-  double u_min, u_max, v_min, v_max;
-  double distance_m;  ///< from the camera centre to the voxel mean
-  int points;
-};
-
-bool overlaps(const Footprint& f, double u0, double u1, double v0, double v1) {
-  return f.u_max >= u0 && f.u_min <= u1 && f.v_max >= v0 && f.v_min <= v1;
-}
-
-}  // namespace
 
 VoxelMap::VoxelMap(VoxelMapConfig config) : config_(config) {}
 
@@ -72,13 +57,19 @@ std::vector<std::optional<double>> VoxelMap::initialDistances(
     const std::vector<Eigen::Vector2d>& pixels,
     const PinholeIntrinsics& camera,
     const CameraPose& pose) {
-  std::vector<std::optional<double>> out(pixels.size());
-  if (pixels.empty() || voxels_.empty()) return out;
+  VoxelDepthQuery query(*this, camera, pose);
+  std::vector<std::optional<double>> out;
+  for (const Eigen::Vector2d& px : pixels) out.push_back(query.distanceAt(px));
+  return out;
+}
 
-  // footprints of the voxels that reach into the image (computed once for all features)
+VoxelDepthQuery::VoxelDepthQuery(VoxelMap& map,
+                                 const PinholeIntrinsics& camera,
+                                 const CameraPose& pose)
+    : map_(&map) {
+  const double leaf = map.config().leaf_m;
   const Eigen::Matrix3d R_CI = pose.q_IC.conjugate().toRotationMatrix();
-  std::vector<Footprint> footprints;
-  for (const auto& [key, voxel] : voxels_) {
+  for (const auto& [key, voxel] : map.voxels()) {
     if (voxel.points_I.empty()) continue;
     Footprint f{key,
                 INFINITY,
@@ -86,13 +77,14 @@ std::vector<std::optional<double>> VoxelMap::initialDistances(
                 INFINITY,
                 -INFINITY,
                 0.0,
-                static_cast<int>(voxel.points_I.size())};
+                static_cast<int>(voxel.points_I.size()),
+                false};
     bool in_front = false;
     for (int c = 0; c < 8; ++c) {
       const Eigen::Vector3d corner_I =
-          config_.leaf_m * Eigen::Vector3d(static_cast<double>(key.x + (c & 1)),
-                                           static_cast<double>(key.y + ((c >> 1) & 1)),
-                                           static_cast<double>(key.z + ((c >> 2) & 1)));
+          leaf * Eigen::Vector3d(static_cast<double>(key.x + (c & 1)),
+                                 static_cast<double>(key.y + ((c >> 1) & 1)),
+                                 static_cast<double>(key.z + ((c >> 2) & 1)));
       const Eigen::Vector3d p_C = R_CI * (corner_I - pose.p_IC_I);
       if (p_C.z() <= 1e-6) continue;
       in_front = true;
@@ -104,37 +96,36 @@ std::vector<std::optional<double>> VoxelMap::initialDistances(
       f.v_max = std::max(f.v_max, v);
     }
     if (!in_front) continue;
-    if (!overlaps(f, -0.5, camera.width - 0.5, -0.5, camera.height - 0.5)) continue;
+    if (f.u_max < -0.5 || f.u_min > camera.width - 0.5 || f.v_max < -0.5 ||
+        f.v_min > camera.height - 0.5) {
+      continue;  // outside the image
+    }
     f.distance_m = (voxel.mean() - pose.p_IC_I).norm();
-    footprints.push_back(f);
+    footprints_.push_back(f);
   }
+}
 
-  // per feature: the nearest well-filled candidate; farther candidates are occluded
-  std::vector<bool> erased(footprints.size(), false);
-  const double h = config_.patch_half_size_px;
-  for (size_t i = 0; i < pixels.size(); ++i) {
-    const Eigen::Vector2d& px = pixels[i];
-    std::vector<size_t> candidates;
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < footprints.size(); ++k) {
-      if (erased[k] || !overlaps(footprints[k], px.x() - h, px.x() + h, px.y() - h, px.y() + h)) {
-        continue;
-      }
-      candidates.push_back(k);
-      if (footprints[k].points >= config_.min_points_for_depth) {
-        best = std::min(best, footprints[k].distance_m);
-      }
+std::optional<double> VoxelDepthQuery::distanceAt(const Eigen::Vector2d& px) {
+  const VoxelMapConfig& cfg = map_->config();
+  const double h = cfg.patch_half_size_px;
+  std::vector<Footprint*> candidates;
+  double best = std::numeric_limits<double>::infinity();
+  for (Footprint& f : footprints_) {
+    if (f.erased || f.u_max < px.x() - h || f.u_min > px.x() + h || f.v_max < px.y() - h ||
+        f.v_min > px.y() + h) {
+      continue;  // erased or not overlapping the patch square
     }
-    if (!std::isfinite(best)) continue;
-    out[i] = best;
-    for (size_t k : candidates) {
-      if (footprints[k].distance_m > best + config_.leaf_m) {
-        erased[k] = true;
-        voxels_.erase(footprints[k].key);
-      }
+    candidates.push_back(&f);
+    if (f.points >= cfg.min_points_for_depth) best = std::min(best, f.distance_m);
+  }
+  if (!std::isfinite(best)) return std::nullopt;
+  for (Footprint* f : candidates) {
+    if (f->distance_m > best + cfg.leaf_m) {  // occluded by the chosen voxel
+      f->erased = true;
+      map_->erase(f->key);
     }
   }
-  return out;
+  return best;
 }
 
 }  // namespace rvio::estimator::radar

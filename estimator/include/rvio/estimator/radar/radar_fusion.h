@@ -91,6 +91,12 @@ class RadarFusion {
                                                       const PinholeIntrinsics& camera,
                                                       const FilterState& x);
 
+  /// The same for one new feature with unit bearing `bearing_C` (the Estimator's depth hook).
+  /// Queries at one state time share the voxel footprints (computed once per detection round).
+  std::optional<double> featureDistance(const FilterState& x,
+                                        const Eigen::Vector3d& bearing_C,
+                                        const PinholeIntrinsics& camera);
+
   const RadarFusionConfig& config() const { return config_; }
   const RadarCounters& counters() const { return counters_; }
   const VoxelMap& voxelMap() const { return map_; }
@@ -107,6 +113,8 @@ class RadarFusion {
   VoxelMap map_;
   RadarCounters counters_;
   std::optional<Eigen::Vector3d> last_prune_p_IB_I_;
+  std::optional<VoxelDepthQuery> depth_query_;  // of the state time depth_query_t_ns_
+  TimeNs depth_query_t_ns_ = 0;
 };
 
 }  // namespace rvio::estimator::radar

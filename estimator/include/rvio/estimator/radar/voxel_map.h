@@ -65,6 +65,8 @@ struct CameraPose {
 
 class VoxelMap {
  public:
+  using Voxels = std::unordered_map<VoxelKey, Voxel, VoxelKeyHash>;
+
   explicit VoxelMap(VoxelMapConfig config = {});
 
   /// Inserts one world point; false when its voxel is full or a point is too close.
@@ -79,6 +81,8 @@ class VoxelMap {
                                                       const CameraPose& pose);
 
   size_t voxelCount() const { return voxels_.size(); }
+  const Voxels& voxels() const { return voxels_; }
+  void erase(const VoxelKey& key) { voxels_.erase(key); }
   size_t pointCount() const;
   const Voxel* find(const Eigen::Vector3d& p_I) const;
   VoxelKey keyOf(const Eigen::Vector3d& p_I) const;
@@ -87,7 +91,29 @@ class VoxelMap {
 
  private:
   VoxelMapConfig config_;
-  std::unordered_map<VoxelKey, Voxel, VoxelKeyHash> voxels_;
+  Voxels voxels_;
+};
+
+/// The depth queries of one camera pose: the voxels' image footprints are computed once, then
+/// each distanceAt() is the nearest-candidate rule of the header, erasing occluded voxels from
+/// the map (the map must not be changed otherwise while the query lives).
+class VoxelDepthQuery {
+ public:
+  VoxelDepthQuery(VoxelMap& map, const PinholeIntrinsics& camera, const CameraPose& pose);
+
+  /// Distance from the camera centre for a new feature at `pixel`, or nullopt (fallback).
+  std::optional<double> distanceAt(const Eigen::Vector2d& pixel);
+
+ private:
+  struct Footprint {
+    VoxelKey key;
+    double u_min, u_max, v_min, v_max;
+    double distance_m;  ///< camera centre to the voxel mean
+    int points;
+    bool erased;
+  };
+  VoxelMap* map_;
+  std::vector<Footprint> footprints_;
 };
 
 }  // namespace rvio::estimator::radar
