@@ -50,10 +50,6 @@ void readRadarFusionConfig(config::MapReader& r, RadarFusionConfig& c) {
   }
   r.optional("estimate_extrinsics", c.estimate_extrinsics);
   r.optional("voxel_depth_init", c.voxel_depth_init);
-  double offset_s = nsToSeconds(c.time_offset_ns);
-  if (r.optional("time_offset_s", offset_s, config::range(-1.0, 1.0))) {
-    c.time_offset_ns = secondsToNs(offset_s);
-  }
   r.optional("velocity_chi2_gate", c.velocity_chi2_gate, nonNegative());
   r.optional("voxel_prune_stride_m", c.prune_stride_m, nonNegative());
 

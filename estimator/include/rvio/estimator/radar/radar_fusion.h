@@ -6,7 +6,7 @@
 //       v_B = R_BR v_R − (ω̄ − b_g) × p_BR_B and fused as one 3-D update, r = v_B − v_meas,
 //       H = I on δv_B, R = P_B, gated at χ² 9.0 (3 DoF), with fixed radar extrinsics;
 //   kOff (vio).
-// The filter must be propagated to measurementTime(scan) (mid-chirp + time offset) first, and
+// The filter must be propagated to measurementTime(scan) (the mid-chirp time) first, and
 // ω̄ is the raw gyro interpolated there. (RRxIO stamps its velocity at scan + 10 ms and averages
 // the gyro over the 20 ms after the scan; the mid-chirp time is the same instant for the TI
 // radar's 18.4 ms chirp, and it is what the Doppler refers to.)
@@ -41,7 +41,6 @@ struct RadarFusionConfig {
   /// Prune the map only after the body moved this far since the last pruning: a pass over every
   /// voxel each scan (as RadVIO does) costs more than the Doppler updates of a scan.
   double prune_stride_m = 0.5;
-  TimeNs time_offset_ns = 0;  ///< added to radar stamps to get IMU time
 
   /// The radar part of the named configuration: "rio", "vio", "radvio" or "rrxio".
   /// Throws std::invalid_argument for any other name, listing the allowed ones.
@@ -79,7 +78,7 @@ class RadarFusion {
   RadarFusion(RadarFusionConfig config, SensorExtrinsics radar_prior);
 
   TimeNs measurementTime(const RadarScan& scan) const {
-    return scan.midChirpNs() + config_.time_offset_ns;
+    return scan.midChirpNs();
   }
 
   /// Fuses one scan into x (already propagated to measurementTime(scan)).
