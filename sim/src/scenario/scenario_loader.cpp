@@ -47,13 +47,11 @@ Scenario readScenario(const YAML::Node& root, config::Diagnostics& diag, const s
   readControllerGains(controller, s.controller);
   config::MapReader sensors = r.map("sensors");
   readSensorSettings(sensors, s.sensors, s.mounts);
-  if (sensors.present()) {
-    config::MapReader imu = sensors.map("imu");
-    checkDivides(imu, "rate_hz", s.sensors.imu.rate_hz, s.physics_rate_hz,
-                 "the IMU averages whole physics steps");
-  } else {
-    checkDivides(r, "sensors", s.sensors.imu.rate_hz, s.physics_rate_hz, "the IMU rate");
-  }
+  // an absent `sensors` or `imu` map reports on the key path without a position
+  config::MapReader imu = sensors.present() ? sensors.map("imu")
+                                            : config::MapReader(YAML::Node(), "sensors.imu", diag);
+  checkDivides(imu, "rate_hz", s.sensors.imu.rate_hz, s.physics_rate_hz,
+               "the IMU averages whole physics steps");
   config::MapReader expected = r.map("expected");
   readExpectedOutcome(expected, s.expected);
   r.finish();
