@@ -128,6 +128,7 @@ TEST(RadarFusion, RrxioFusesTheEgoVelocityAsOneThreeDimensionalUpdate) {
   x.nav.v_B += Vec3(0.3, -0.2, 0.1);
   RadarFusion fusion(RadarFusionConfig::preset("rrxio"), truth.radar);
   const RadarScanReport rep = fusion.update(x, denseScan(truth, 30), Vec3::Zero());
+  EXPECT_EQ(fusion.lastReport().ego_velocity.inliers, rep.ego_velocity.inliers);
   ASSERT_TRUE(rep.velocity_update.has_value());
   EXPECT_EQ(*rep.velocity_update, UpdateStatus::kAccepted);
   EXPECT_LT((x.nav.v_B - truth.nav.v_B).norm(), 0.15);

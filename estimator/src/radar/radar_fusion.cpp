@@ -106,6 +106,13 @@ RadarFusion::RadarFusion(RadarFusionConfig config, SensorExtrinsics radar_prior)
 RadarScanReport RadarFusion::update(FilterState& x,
                                     const RadarScan& scan,
                                     const Eigen::Vector3d& omega_bar_B) {
+  last_report_ = updateScan(x, scan, omega_bar_B);
+  return last_report_;
+}
+
+RadarScanReport RadarFusion::updateScan(FilterState& x,
+                                        const RadarScan& scan,
+                                        const Eigen::Vector3d& omega_bar_B) {
   RadarScanReport report;
   if (config_.mode == RadarMode::kOff) return report;
   report.processed = true;

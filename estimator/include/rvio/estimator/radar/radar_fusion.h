@@ -77,9 +77,7 @@ class RadarFusion {
   /// `radar_prior`: q_BR, p_BR_B used when the extrinsics are not in the state.
   RadarFusion(RadarFusionConfig config, SensorExtrinsics radar_prior);
 
-  TimeNs measurementTime(const RadarScan& scan) const {
-    return scan.midChirpNs();
-  }
+  TimeNs measurementTime(const RadarScan& scan) const { return scan.midChirpNs(); }
 
   /// Fuses one scan into x (already propagated to measurementTime(scan)).
   RadarScanReport update(FilterState& x, const RadarScan& scan, const Eigen::Vector3d& omega_bar_B);
@@ -98,9 +96,14 @@ class RadarFusion {
 
   const RadarFusionConfig& config() const { return config_; }
   const RadarCounters& counters() const { return counters_; }
+  /// The report of the newest update() (for per-scan records: points, inliers, status).
+  const RadarScanReport& lastReport() const { return last_report_; }
   const VoxelMap& voxelMap() const { return map_; }
 
  private:
+  RadarScanReport updateScan(FilterState& x,
+                             const RadarScan& scan,
+                             const Eigen::Vector3d& omega_bar_B);
   void fuseEgoVelocity(FilterState& x,
                        const RadarScan& scan,
                        const Eigen::Vector3d& omega_bar_B,
@@ -111,6 +114,7 @@ class RadarFusion {
   SensorExtrinsics radar_prior_;
   VoxelMap map_;
   RadarCounters counters_;
+  RadarScanReport last_report_;
   std::optional<Eigen::Vector3d> last_prune_p_IB_I_;
   std::optional<VoxelDepthQuery> depth_query_;  // of the state time depth_query_t_ns_
   TimeNs depth_query_t_ns_ = 0;
