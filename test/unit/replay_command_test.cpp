@@ -44,8 +44,9 @@ TEST(ReplayCommand, WritesTheRunFolderAndIsDeterministic) {
   EXPECT_FALSE(imu->failed) << imu->failure_reason;
   ASSERT_TRUE(imu->ape_m);
   EXPECT_LT(*imu->ape_m, 0.1);  // at rest, dead reckoning stays put (the truth creeps 6 cm)
-  EXPECT_TRUE(m.find("rio")->failed);  // no estimator in this build, or a result: never a crash
-  EXPECT_FALSE(m.find("rio")->failure_reason.empty());
+  const eval::ConfigurationMetrics* rio = m.find("rio");  // a result either way, never a crash
+  ASSERT_TRUE(rio);
+  EXPECT_TRUE(!rio->failed || !rio->failure_reason.empty());
   EXPECT_NEAR(*m.duration_s, 3.0, 1e-9);
 }
 

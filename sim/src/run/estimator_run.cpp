@@ -3,6 +3,7 @@
 #include "estimator_run.h"
 
 #include "rvio/estimator/estimator.h"
+#include "rvio/estimator/radar/radar_fusion.h"
 
 namespace rvio::sim {
 namespace {
@@ -11,6 +12,35 @@ class EstimatorRun : public ConfigurationRun {
  public:
   EstimatorRun(const std::string& name, const estimator::EstimatorConfig& config)
       : name_(name), estimator_(config) {}
+
+  /// The radar part of the configuration: its scans fused by RadarFusion at mid-chirp (gyro
+  /// interpolated there), its voxel map initialising the depth of new features.
+  void attachRadar(const estimator::radar::RadarFusionConfig& fusion_config,
+                   const SensorExtrinsics& radar_prior, const PinholeIntrinsics& camera) {
+    fusion_ = std::make_unique<estimator::radar::RadarFusion>(fusion_config, radar_prior);
+    estimator_.setRadarHandler([this](estimator::Filter& filter, const estimator::ImuBuffer& imu,
+                                      const RadarScan& scan, estimator::Health&) {
+      const Eigen::Vector3d omega = imu.interpolate(fusion_->measurementTime(scan)).gyr_B;
+      const estimator::radar::RadarScanReport report = fusion_->update(filter.state(), scan, omega);
+      eval::RadarUpdateRecord record;
+      record.t_ns = scan.t_ns;
+      record.radar_points = static_cast<int>(scan.points.size());
+      record.doppler_inliers = report.doppler.accepted;
+      updates_.push_back(record);
+      return report.processed;
+    });
+    if (fusion_config.voxel_depth_init) {
+      estimator_.setDepthInitializer(
+          [this, camera](const estimator::FilterState& x,
+                         const estimator::Vec3& bearing_C) -> std::optional<estimator::DepthPrior> {
+            const std::optional<double> d = fusion_->featureDistance(x, bearing_C, camera);
+            if (!d) return std::nullopt;
+            estimator::DepthPrior prior;
+            prior.distance_m = *d;
+            return prior;
+          });
+    }
+  }
 
   void onImu(const ImuSample& m) override {
     estimator_.addImu(m);
@@ -29,6 +59,8 @@ class EstimatorRun : public ConfigurationRun {
     out.name = name_;
     out.estimate = poses_;
     out.estimator_reported_divergence = estimator_.health().diverged;
+    out.radar_updates = updates_;
+    out.radar_extrinsic = extrinsics_;
     return out;
   }
 
@@ -41,12 +73,23 @@ class EstimatorRun : public ConfigurationRun {
       p.p_IB_I = o.p_IB_I;
       p.q_IB = o.q_IB;
       poses_.push_back(p);
+      if (o.radar && fusion_ && fusion_->config().estimate_extrinsics &&
+          (extrinsics_.empty() || o.t_ns - extrinsics_.back().t_ns >= 100'000'000)) {
+        eval::ExtrinsicRecord e;  // at most 10 Hz
+        e.t_ns = o.t_ns;
+        e.p_BR_B = o.radar->p_BS_B;
+        e.q_BR = o.radar->q_BS;
+        extrinsics_.push_back(e);
+      }
     }
   }
 
   std::string name_;
   estimator::Estimator estimator_;
   eval::Trajectory poses_;
+  std::unique_ptr<estimator::radar::RadarFusion> fusion_;
+  std::vector<eval::RadarUpdateRecord> updates_;
+  std::vector<eval::ExtrinsicRecord> extrinsics_;
 };
 
 }  // namespace
@@ -58,11 +101,12 @@ std::unique_ptr<ConfigurationRun> makeEstimatorRun(const std::string& name,
   config.filter.camera = calibration.T_BC;
   config.filter.radar = calibration.T_BR;
   config.vision.enabled = name != "rio";
-  if (name != "vio") {
-    throw std::runtime_error("the radar fusion of '" + name + "' is not wired to the estimator "
-                             "facade in this build");
-  }
-  return std::make_unique<EstimatorRun>(name, config);
+  const auto fusion = estimator::radar::RadarFusionConfig::preset(name);
+  using estimator::radar::RadarMode;
+  config.filter.radar_block = fusion.mode == RadarMode::kDopplerPerPoint && fusion.estimate_extrinsics;
+  auto run = std::make_unique<EstimatorRun>(name, config);
+  if (fusion.mode != RadarMode::kOff) run->attachRadar(fusion, calibration.T_BR, config.camera);
+  return run;
 }
 
 }  // namespace rvio::sim
