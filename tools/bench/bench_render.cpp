@@ -7,6 +7,7 @@
 #include <mujoco/mujoco.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -44,6 +45,12 @@ mjModel* load(const std::string& xml) {
   return m;
 }
 
+double cpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 struct Case {
   const char* scene;
   double x, y, z;
@@ -73,9 +80,12 @@ int main(int argc, char** argv) {
   }
   const Case cases[] = {{"forest", 0, 0.3, 1.5}, {"indoor", 3.5, 3, 1.4}, {"fog_rooms", 4.5, 4, 1.5},
                         {"field", 0, 0, 2.5}};
-  std::printf("render: RGB only; camera: the whole chain (RGB + depth, sky, fog, noise)\n");
-  std::printf("%-10s %-8s %8s %8s %8s %8s %8s %8s\n", "scene", "res", "render", "fps", "camera",
-              "fps", "fast20", "cells16");
+  std::printf("render: RGB only; camera: the whole chain (RGB + depth, sky, fog, noise);\n"
+              "ms = wall time per frame, cpu = process CPU time per frame (all threads; the\n"
+              "better figure on a loaded machine); fast20: FAST corners (threshold 20) of the\n"
+              "first frame; cells16: cells of a 4x4 grid holding at least one\n");
+  std::printf("%-10s %-8s %8s %8s %8s %8s %8s %8s %8s %8s\n", "scene", "res", "render", "fps",
+              "camera", "fps", "cpu_r", "cpu_c", "fast20", "cells16");
   for (const Case& c : cases) {
     if (!only.empty() && only != c.scene) continue;
     rvio::scenes::SceneSpec spec;
@@ -99,7 +109,7 @@ int main(int argc, char** argv) {
       cs.fog.visibility_m = fog_m;
       rvio::sim::CameraImager cam(m, "cam0", cs, 1);
       rvio::sim::RenderedFrame f;
-      double total_ms = 0, chain_ms = 0;
+      double total_ms = 0, chain_ms = 0, total_cpu = 0, chain_cpu = 0;
       int corners = 0, cells = 0;
       for (int k = -3; k < frames; ++k) {
         d->mocap_pos[0] = c.x + 0.02 * std::max(k, 0);
@@ -107,13 +117,18 @@ int main(int argc, char** argv) {
         d->mocap_pos[2] = c.z;
         mj_forward(m, d);
         const auto t0 = std::chrono::steady_clock::now();
+        const double c0 = cpuMs();
         cam.renderer().render(d, f, false);
         const auto t1 = std::chrono::steady_clock::now();
+        const double c1 = cpuMs();
         f.gray = cam.renderImage(d, static_cast<uint64_t>(std::max(k, 0)));
         const auto t2 = std::chrono::steady_clock::now();
+        const double c2 = cpuMs();
         if (k >= 0) {
           total_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
           chain_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
+          total_cpu += c1 - c0;
+          chain_cpu += c2 - c1;
         }
         if (k == 0) {
           std::vector<cv::KeyPoint> kps;
@@ -130,8 +145,9 @@ int main(int argc, char** argv) {
         }
       }
       const double ms = total_ms / frames, chain = chain_ms / frames;
-      std::printf("%-10s %4dx%-3d %8.2f %8.1f %8.2f %8.1f %8d %8d\n", c.scene, cs.width, cs.height,
-                  ms, 1000.0 / ms, chain, 1000.0 / chain, corners, cells);
+      std::printf("%-10s %4dx%-3d %8.2f %8.1f %8.2f %8.1f %8.2f %8.2f %8d %8d\n", c.scene,
+                  cs.width, cs.height, ms, 1000.0 / ms, chain, 1000.0 / chain, total_cpu / frames,
+                  chain_cpu / frames, corners, cells);
     }
     mj_deleteData(d);
     mj_deleteModel(m);

@@ -14,19 +14,24 @@ cv::Mat toRadiance(const cv::Mat& gray8) {
   return r;
 }
 
-cv::Mat rangeFromDepth(const cv::Mat& depth_z_m, const PinholeIntrinsics& k) {
-  if (depth_z_m.type() != CV_32FC1) throw std::invalid_argument("rangeFromDepth: expected CV_32FC1");
-  cv::Mat range(depth_z_m.size(), CV_32FC1);
-  for (int v = 0; v < depth_z_m.rows; ++v) {
-    const float* z = depth_z_m.ptr<float>(v);
-    float* d = range.ptr<float>(v);
+cv::Mat rayLengthFactors(const PinholeIntrinsics& k) {
+  cv::Mat f(k.height, k.width, CV_32FC1);
+  for (int v = 0; v < k.height; ++v) {
+    float* row = f.ptr<float>(v);
     const double y = (v - k.cy) / k.fy;
-    for (int u = 0; u < depth_z_m.cols; ++u) {
+    for (int u = 0; u < k.width; ++u) {
       const double x = (u - k.cx) / k.fx;
-      d[u] = static_cast<float>(z[u] * std::sqrt(1.0 + x * x + y * y));
+      row[u] = static_cast<float>(std::sqrt(1.0 + x * x + y * y));
     }
   }
-  return range;
+  return f;
+}
+
+cv::Mat rangeFromDepth(const cv::Mat& depth_z_m, const PinholeIntrinsics& k) {
+  if (depth_z_m.type() != CV_32FC1 || depth_z_m.rows != k.height || depth_z_m.cols != k.width) {
+    throw std::invalid_argument("rangeFromDepth: expected a CV_32FC1 depth of the image's size");
+  }
+  return depth_z_m.mul(rayLengthFactors(k));
 }
 
 void fillSky(cv::Mat& radiance, const cv::Mat& range_m, double level) {

@@ -22,13 +22,14 @@ CameraImager::CameraImager(const mjModel_* model, const std::string& camera_name
       k_(settings.intrinsics()),
       renderer_(model, camera_name, k_, renderOptions(settings)),
       lighting_(renderer_.model()),
-      noise_(seed, camera_name + ".noise") {
+      noise_(seed, camera_name + ".noise"),
+      ray_factors_(sensors::rayLengthFactors(k_)) {
   lighting_.apply(settings.lighting);
 }
 
 cv::Mat CameraImager::renderRadiance(mjData_* data) {
   renderer_.render(data, frame_, true);
-  range_ = sensors::rangeFromDepth(frame_.depth_m, k_);
+  range_ = frame_.depth_m.mul(ray_factors_);
   cv::Mat radiance = sensors::toRadiance(frame_.gray);
   sensors::fillSky(radiance, range_, settings_.lighting.sky);
   if (settings_.fog.enabled()) {

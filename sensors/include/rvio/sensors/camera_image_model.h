@@ -19,6 +19,8 @@ cv::Mat toRadiance(const cv::Mat& gray8);
 /// Range (distance from the optical centre, m) of each pixel from its z-depth (CV_32FC1, m, along
 /// the optical axis; +inf where nothing was hit): d = z * sqrt(1 + x² + y²), x = (u - cx) / fx.
 cv::Mat rangeFromDepth(const cv::Mat& depth_z_m, const PinholeIntrinsics& k);
+/// The factors sqrt(1 + x² + y²) of every pixel (range = z-depth * factor), to compute once.
+cv::Mat rayLengthFactors(const PinholeIntrinsics& k);
 
 /// Paints pixels of infinite range (open sky) with radiance `level`.
 void fillSky(cv::Mat& radiance, const cv::Mat& range_m, double level);

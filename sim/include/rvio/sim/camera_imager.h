@@ -46,6 +46,7 @@ class CameraImager {
   SceneLighting lighting_;
   sensors::RandomStream noise_;
   RenderedFrame frame_;
+  cv::Mat ray_factors_;  // range = z-depth * factor, per pixel
   cv::Mat range_;
 };
 
