@@ -10,6 +10,8 @@
 
 #include "rvio/eval/trajectory.h"
 #include "rvio/sensors/random.h"
+#include "rvio/sim/camera_output.h"
+#include "rvio/sim/camera_sensor.h"
 #include "rvio/sim/imu_sensor.h"
 #include "rvio/sim/mujoco_runtime.h"
 #include "rvio/sim/radar_sensor.h"
@@ -69,7 +71,8 @@ std::string fnv1aHex(const std::string& text) {
   return buf;
 }
 
-SimRunSummary runSimToFolder(const Scenario& s, const std::string& out_dir, const SimRunInfo& info) {
+SimRunSummary runSimToFolder(const Scenario& s, const std::string& out_dir, const SimRunInfo& info,
+                             const SimOutputs& outputs) {
   const auto t0 = Clock::now();
   SimRunSummary summary;
   const std::filesystem::path dir = std::filesystem::path(out_dir) / s.name;
@@ -131,6 +134,24 @@ SimRunSummary runSimToFolder(const Scenario& s, const std::string& out_dir, cons
   }
 
   const TimeNs duration = flightDurationNs(s, sim->trajectory());
+  std::unique_ptr<ImageFolderWriter> image_writer;
+  std::unique_ptr<ContactSheet> contact_sheet;
+  if (s.sensors.camera && (outputs.save_images || outputs.preview)) {
+    const sensors::CameraSettings& cam = *s.sensors.camera;
+    if (outputs.save_images) {
+      image_writer = std::make_unique<ImageFolderWriter>(dir.string());
+      writeText(dir / "camchain.yaml", camchainYaml(cam.intrinsics(), s.mounts.cam0));
+    }
+    if (outputs.preview) {
+      contact_sheet = std::make_unique<ContactSheet>(
+          static_cast<uint64_t>(nsToSeconds(duration) * cam.rate_hz));
+    }
+    sim->add(std::make_unique<CameraSensor>(cam, s.seed, [&](const Image& image) {
+      if (image_writer) image_writer->write(image);
+      if (contact_sheet) contact_sheet->add(image);
+      ++summary.camera_frames;
+    }));
+  }
   const auto t_flight = Clock::now();
   sim->runUntil(duration);
   summary.flight_wall_s = std::chrono::duration<double>(Clock::now() - t_flight).count();
@@ -145,6 +166,8 @@ SimRunSummary runSimToFolder(const Scenario& s, const std::string& out_dir, cons
     throw std::runtime_error("cannot write " + (dir / "radar.csv").string());
   }
   eval::writeTum((dir / "groundtruth.tum").string(), tum);
+  image_writer.reset();  // closes cam0.csv
+  if (contact_sheet) contact_sheet->writePng((dir / "preview.png").string());
   summary.real_time_factor =
       summary.flight_wall_s > 0 ? summary.sim_duration_s / summary.flight_wall_s : 0.0;
   summary.total_wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -168,6 +191,7 @@ SimRunSummary runSimToFolder(const Scenario& s, const std::string& out_dir, cons
     << "  \"groundtruth_samples\": " << summary.groundtruth_samples << ",\n"
     << "  \"radar_scans\": " << summary.radar_scans << ",\n"
     << "  \"radar_points\": " << summary.radar_points << ",\n"
+    << "  \"camera_frames\": " << summary.camera_frames << ",\n"
     << "  \"tracking_rms_m\": " << summary.stats.rmsPositionError() << ",\n"
     << "  \"tracking_max_m\": " << summary.stats.max_position_error_m << ",\n"
     << "  \"saturated_steps\": " << summary.stats.saturated_steps << ",\n"

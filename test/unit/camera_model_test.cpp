@@ -151,6 +151,30 @@ TEST(CameraSettingsRead, DefaultsAndValues) {
   EXPECT_NEAR(s.fog.beta(), 3.912 / 7.5, 1e-12);
 }
 
+TEST(CameraSettingsRead, WriteReadsBackTheSame) {
+  CameraSettings s = readYaml(
+      "width: 320\nheight: 200\nblur_subframes: 3\npitch_down_deg: 12\n"
+      "exposure: {gain_db: 9, noise: false}\n"
+      "lighting: {sky: 0.3, onboard_light: {enabled: true, exponent: 4}}\n"
+      "fog: {visibility_m: 8, model: gl, airlight: 0.6}\n");
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  s.write(out);
+  out << YAML::EndMap;
+  const CameraSettings b = readYaml(out.c_str());
+  EXPECT_EQ(b.width, 320);
+  EXPECT_EQ(b.blur_subframes, 3);
+  EXPECT_EQ(b.pitch_down_deg, 12);
+  EXPECT_EQ(b.exposure.gain_db, 9);
+  EXPECT_FALSE(b.exposure.noise);
+  EXPECT_EQ(b.lighting.sky, 0.3);
+  EXPECT_TRUE(b.lighting.onboard.enabled);
+  EXPECT_EQ(b.lighting.onboard.exponent, 4);
+  EXPECT_EQ(b.fog.model, FogSettings::Model::kGl);
+  EXPECT_EQ(b.fog.airlight, 0.6);
+  EXPECT_EQ(b.fog.visibility_m, 8);
+}
+
 TEST(CameraSettingsRead, ExtrinsicsOfAForwardCamera) {
   const CameraSettings s = readYaml("p_BC_B: [0.1, 0, 0.05]\npitch_down_deg: 30\n");
   const SensorExtrinsics e = s.extrinsics();

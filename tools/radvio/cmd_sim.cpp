@@ -32,7 +32,9 @@ int runSim(const std::vector<std::string>& args) {
               "manifest.json.");
   p.positional("SCENARIO.yaml", "the scenario file (e.g. scenarios/default.yaml)")
       .option("out", "DIR", "folder for the run folder", "runs")
-      .option("seed", "N", "sensor-noise seed, replacing the scenario's seed");
+      .option("seed", "N", "sensor-noise seed, replacing the scenario's seed")
+      .flag("save-images", "render the camera; write cam0/<t_ns>.png, cam0.csv and camchain.yaml")
+      .flag("preview", "render the camera; write preview.png, a contact sheet of the run");
   try {
     if (!p.parse(args)) return 0;
     const std::string path = p.positionals()[0];
@@ -44,14 +46,17 @@ int runSim(const std::vector<std::string>& args) {
     info.git_commit = gitCommit();
     info.command_line = "radvio sim";
     for (const auto& a : args) info.command_line += " " + a;
-    const sim::SimRunSummary r = sim::runSimToFolder(scenario, p.get("out"), info);
+    sim::SimOutputs outputs;
+    outputs.save_images = p.has("save-images");
+    outputs.preview = p.has("preview");
+    const sim::SimRunSummary r = sim::runSimToFolder(scenario, p.get("out"), info, outputs);
     std::printf("%s: %.1f s flown in %.3f s wall (%.1fx real time), %llu IMU samples, "
-                "%llu radar scans (%.1f points/scan), tracking RMS %.3f m\n",
+                "%llu radar scans (%.1f points/scan), %llu camera frames, tracking RMS %.3f m\n",
                 r.folder.c_str(), r.sim_duration_s, r.flight_wall_s, r.real_time_factor,
                 static_cast<unsigned long long>(r.imu_samples),
                 static_cast<unsigned long long>(r.radar_scans),
                 r.radar_scans ? double(r.radar_points) / r.radar_scans : 0.0,
-                r.stats.rmsPositionError());
+                static_cast<unsigned long long>(r.camera_frames), r.stats.rmsPositionError());
     return 0;
   } catch (const UsageError& e) {
     std::cerr << "radvio sim: " << e.what() << "\n\n" << p.help();

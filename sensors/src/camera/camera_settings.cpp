@@ -82,6 +82,51 @@ CameraSettings CameraSettings::read(MapReader& r) {
   return s;
 }
 
+namespace {
+template <class T>
+void put(YAML::Emitter& out, const char* key, const T& value) {
+  out << YAML::Key << key << YAML::Value << value;
+}
+}  // namespace
+
+void CameraSettings::write(YAML::Emitter& out) const {
+  put(out, "width", width);
+  put(out, "height", height);
+  put(out, "fov_deg", fov_deg);
+  put(out, "rate_hz", rate_hz);
+  put(out, "blur_subframes", blur_subframes);
+  put(out, "shadows", shadows);
+  put(out, "near_m", near_m);
+  put(out, "far_m", far_m);
+  out << YAML::Key << "p_BC_B" << YAML::Value << YAML::Flow << YAML::BeginSeq << p_BC_B.x()
+      << p_BC_B.y() << p_BC_B.z() << YAML::EndSeq;
+  put(out, "pitch_down_deg", pitch_down_deg);
+  out << YAML::Key << "exposure" << YAML::Value << YAML::BeginMap;
+  put(out, "exposure_ms", exposure.exposure_ms);
+  put(out, "gain_db", exposure.gain_db);
+  put(out, "full_well_e", exposure.full_well_e);
+  put(out, "read_noise_e", exposure.read_noise_e);
+  put(out, "black_level_dn", exposure.black_level_dn);
+  put(out, "noise", exposure.noise);
+  out << YAML::EndMap << YAML::Key << "lighting" << YAML::Value << YAML::BeginMap;
+  put(out, "ambient", lighting.ambient);
+  put(out, "headlight", lighting.headlight);
+  put(out, "scene_lights", lighting.scene_lights);
+  put(out, "scene_light_scale", lighting.scene_light_scale);
+  put(out, "sky", lighting.sky);
+  out << YAML::Key << "onboard_light" << YAML::Value << YAML::BeginMap;
+  put(out, "enabled", lighting.onboard.enabled);
+  put(out, "cutoff_deg", lighting.onboard.cutoff_deg);
+  put(out, "exponent", lighting.onboard.exponent);
+  put(out, "intensity", lighting.onboard.intensity);
+  put(out, "attenuation_quadratic", lighting.onboard.attenuation_quadratic);
+  out << YAML::EndMap << YAML::EndMap << YAML::Key << "fog" << YAML::Value << YAML::BeginMap;
+  put(out, "visibility_m", fog.visibility_m);
+  put(out, "model", std::string(fog.model == FogSettings::Model::kGl ? "gl" : "depth"));
+  put(out, "airlight", fog.airlight);
+  out << YAML::EndMap;
+}
+
 PinholeIntrinsics CameraSettings::intrinsics() const {
   PinholeIntrinsics k;
   k.width = width;

@@ -52,6 +52,11 @@ Scenario readScenario(const YAML::Node& root, config::Diagnostics& diag, const s
                                             : config::MapReader(YAML::Node(), "sensors.imu", diag);
   checkDivides(imu, "rate_hz", s.sensors.imu.rate_hz, s.physics_rate_hz,
                "the IMU averages whole physics steps");
+  if (sensors.present() && s.sensors.camera) {
+    config::MapReader camera = sensors.map("camera");
+    checkDivides(camera, "rate_hz", s.sensors.camera->rate_hz, s.physics_rate_hz,
+                 "frames are rendered on physics steps");
+  }
   config::MapReader expected = r.map("expected");
   readExpectedOutcome(expected, s.expected);
   r.finish();

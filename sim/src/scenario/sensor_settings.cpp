@@ -15,7 +15,6 @@ void readSensorSettings(config::MapReader& r, SensorSettings& out, SensorMounts&
   } else {
     config::MapReader camera = r.map("camera");
     out.camera = sensors::CameraSettings::read(camera);
-    out.camera_yaml = camera.present() ? YAML::Clone(camera.node()) : YAML::Node();
   }
   if (out.camera) {
     mounts.cam0 = out.camera->extrinsics();
@@ -36,10 +35,10 @@ void writeSensorSettings(YAML::Emitter& out, const SensorSettings& s, const Sens
   out << YAML::Key << "camera" << YAML::Value;
   if (!s.camera) {
     out << "off";
-  } else if (s.camera_yaml.IsDefined() && s.camera_yaml.IsMap() && s.camera_yaml.size() > 0) {
-    out << s.camera_yaml;
-  } else {
-    out << YAML::BeginMap << YAML::EndMap;
+  } else {  // every key with its effective value
+    out << YAML::BeginMap;
+    s.camera->write(out);
+    out << YAML::EndMap;
   }
   out << YAML::Key << "radar" << YAML::Value << YAML::BeginMap;
   s.radar.write(out);

@@ -87,6 +87,9 @@ struct CameraSettings {
   /// Calls r.finish(): unknown keys are reported too.
   static CameraSettings read(config::MapReader& r);
 
+  /// Writes every key read() reads (the effective settings), inside an open YAML map.
+  void write(YAML::Emitter& out) const;
+
   /// Camera -> body: a forward camera (z_C = x_B, x_C = -y_B, y_C = -z_B) pitched down.
   SensorExtrinsics extrinsics() const;
 

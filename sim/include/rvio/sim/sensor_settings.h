@@ -22,7 +22,6 @@ struct SensorSettings {
   /// `camera: {...}` (CameraSettings::read) or `camera: off`; absent: the default camera.
   /// The reader also mounts cam0 (extrinsics(), fovy, size) on the body.
   std::optional<sensors::CameraSettings> camera = sensors::CameraSettings{};
-  YAML::Node camera_yaml;  ///< the section as given (written back to the effective config)
   sensors::RadarSettings radar;  ///< `radar: {...}` (radar_settings.h); mounts radar0
 };
 

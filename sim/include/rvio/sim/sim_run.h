@@ -8,6 +8,9 @@
 //   radar.yaml        radar extrinsics (q_BR, p_BR_B) and model parameters (chirp duration, ...)
 //   config.yaml       the effective scenario (defaults filled, --seed applied)
 //   manifest.json     seed, scenario hash, git commit, MuJoCo version, wall time, real-time factor
+// and, when asked (SimOutputs), of the camera (camera_output.h):
+//   cam0/<t_ns>.png, cam0.csv, camchain.yaml   --save-images
+//   preview.png                                --preview (contact sheet of the run)
 #pragma once
 
 #include <string>
@@ -21,13 +24,19 @@ struct SimRunInfo {
   std::string command_line;
 };
 
+/// Optional outputs; the camera renders only if one of them asks (and sensors.camera is not off).
+struct SimOutputs {
+  bool save_images = false;
+  bool preview = false;
+};
+
 struct SimRunSummary {
   std::string folder;
   double sim_duration_s = 0;
   double flight_wall_s = 0;     ///< the flight loop alone
   double total_wall_s = 0;      ///< model compilation, flight and writing
   double real_time_factor = 0;  ///< sim_duration_s / flight_wall_s
-  uint64_t imu_samples = 0, groundtruth_samples = 0;
+  uint64_t imu_samples = 0, groundtruth_samples = 0, camera_frames = 0;
   uint64_t radar_scans = 0, radar_points = 0;
   FlightStats stats;
 };
@@ -35,7 +44,7 @@ struct SimRunSummary {
 /// Flies the scenario and writes DIR/<scenario.name>/; throws std::runtime_error naming a path
 /// that cannot be written.
 SimRunSummary runSimToFolder(const Scenario& scenario, const std::string& out_dir,
-                             const SimRunInfo& info);
+                             const SimRunInfo& info, const SimOutputs& outputs = {});
 
 /// 64-bit FNV-1a of a text as 16 hex digits (the scenario hash of manifests).
 std::string fnv1aHex(const std::string& text);
