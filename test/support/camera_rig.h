@@ -6,13 +6,13 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include "rvio/scenes/scene.h"
 #include "rvio/sim/mujoco_runtime.h"
 #include "rvio/sim/scene_lighting.h"
+#include "rvio/sim/world.h"
 
 namespace rvio::test {
 
@@ -26,20 +26,8 @@ class CameraRig {
         "\"/><asset>" + scene.assets + "</asset><worldbody>" + scene.worldbody + extra_world +
         "<body name=\"rig\" mocap=\"true\"><camera name=\"cam0\"/>" +
         sim::onboardLightXml(light_pos, light_dir) + "</body></worldbody></mujoco>";
-    mjVFS* vfs = new mjVFS;
-    mj_defaultVFS(vfs);
-    mj_makeEmptyFileVFS(vfs, "rig.xml", static_cast<int>(xml.size()));
-    std::memcpy(vfs->filedata[mj_findFileVFS(vfs, "rig.xml")], xml.data(), xml.size());
-    char err[1000] = "";
-    model_ = mj_loadXML("rig.xml", vfs, err, sizeof err);
-    mj_deleteVFS(vfs);
-    delete vfs;
-    if (!model_) throw std::runtime_error(std::string("rig: ") + err);
-    data_ = mj_makeData(model_);
-  }
-  ~CameraRig() {
-    mj_deleteData(data_);
-    mj_deleteModel(model_);
+    model_ = sim::loadModelFromString(xml, "rig.xml");
+    data_ = sim::makeData(model_.get());
   }
   CameraRig(const CameraRig&) = delete;
   CameraRig& operator=(const CameraRig&) = delete;
@@ -54,7 +42,7 @@ class CameraRig {
     data_->mocap_quat[1] = q.x();
     data_->mocap_quat[2] = q.y();
     data_->mocap_quat[3] = q.z();
-    mj_forward(model_, data_);
+    mj_forward(model_.get(), data_.get());
   }
   /// Looking horizontally along world +x (x_C = -y_I, y_C = -z_I) from `p`.
   void lookAlongX(const Eigen::Vector3d& p) { setPose(p, forwardRotation()); }
@@ -64,12 +52,12 @@ class CameraRig {
     return R_IC;
   }
 
-  mjModel* model() { return model_; }
-  mjData* data() { return data_; }
+  mjModel* model() { return model_.get(); }
+  mjData* data() { return data_.get(); }
 
  private:
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
+  sim::MjModelPtr model_;
+  sim::MjDataPtr data_;
 };
 
 }  // namespace rvio::test

@@ -19,6 +19,7 @@
 #include "rvio/scenes/scene.h"
 #include "rvio/sensors/camera_settings.h"
 #include "rvio/sim/camera_imager.h"
+#include "rvio/sim/world.h"
 
 namespace {
 
@@ -30,19 +31,6 @@ std::string rigXml(const rvio::scenes::SceneXml& scene) {
          "\"/><asset>" + scene.assets + "</asset><worldbody>" + scene.worldbody +
          "<body name=\"rig\" mocap=\"true\"><camera name=\"cam0\" xyaxes=\"0 -1 0 0 0 1\"/>" +
          rvio::sim::onboardLightXml(kLightPos, kLightDir) + "</body></worldbody></mujoco>";
-}
-
-mjModel* load(const std::string& xml) {
-  mjVFS* vfs = new mjVFS;
-  mj_defaultVFS(vfs);
-  mj_makeEmptyFileVFS(vfs, "rig.xml", static_cast<int>(xml.size()));
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs, "rig.xml")], xml.data(), xml.size());
-  char err[1000] = "";
-  mjModel* m = mj_loadXML("rig.xml", vfs, err, sizeof err);
-  mj_deleteVFS(vfs);
-  delete vfs;
-  if (!m) std::fprintf(stderr, "load failed: %s\n", err);
-  return m;
 }
 
 double cpuMs() {
@@ -92,9 +80,11 @@ int main(int argc, char** argv) {
     spec.type = c.scene;
     spec.seed = 1;
     if (!only.empty()) spec.params = params;
-    mjModel* m = load(rigXml(rvio::scenes::generateScene(spec)));
-    if (!m) return 1;
-    mjData* d = mj_makeData(m);
+    const rvio::sim::MjModelPtr model =
+        rvio::sim::loadModelFromString(rigXml(rvio::scenes::generateScene(spec)));
+    mjModel* m = model.get();
+    const rvio::sim::MjDataPtr data = rvio::sim::makeData(m);
+    mjData* d = data.get();
     for (const int w : {720, 360}) {
       rvio::sensors::CameraSettings cs;
       cs.width = w;
@@ -149,8 +139,6 @@ int main(int argc, char** argv) {
                   cs.width, cs.height, ms, 1000.0 / ms, chain, 1000.0 / chain, total_cpu / frames,
                   chain_cpu / frames, corners, cells);
     }
-    mj_deleteData(d);
-    mj_deleteModel(m);
   }
   return 0;
 }
