@@ -1,9 +1,9 @@
 // bench_radar: cost and sparsity of the ray-cast FMCW radar in the forest, indoor and field scenes.
 //
-//   build/release/tools/bench_radar [scans=100] [--overlay FILE.png]
+//   build/release/tools/bench_radar [scans=100 [snr_at_1m_db]] | --overlay FILE.png
 //
 // For each scene the quadrotor is placed along a straight line at 1.5 m (yaw swinging ±30°,
-// 3 m/s; 11 m/s in the field, beyond the Doppler limit) and one radar frame is simulated per
+// 3 m/s; in the field at 5.5 m and 11 m/s, beyond the Doppler limit, as in field1/2) and one radar frame is simulated per
 // pose. Prints points per scan (mean/min/max), ms per scan with the grid-accelerated caster and
 // with brute force (every geom on every ray, as mj_ray), and rays per second (thread CPU time).
 // --overlay: hovers in the forest, renders one camera frame and draws the radar scan of the same
@@ -79,7 +79,7 @@ scenes::SceneXml buildScene(const Case& c) {
   return {};
 }
 
-void run(const Case& c, int scans) {
+void run(const Case& c, int scans, const sensors::RadarParams& params) {
   const scenes::SceneXml scene = buildScene(c);
   if (scene.worldbody.empty()) {
     std::printf("%-8s scene type '%s' not available, skipped\n", c.label.c_str(),
@@ -95,7 +95,7 @@ void run(const Case& c, int scans) {
   sim::MujocoRayCasterOptions brute_opt = grid_opt;
   brute_opt.use_grid = false;
   const sim::MujocoRayCaster grid(m, data.get(), grid_opt), brute(m, data.get(), brute_opt);
-  const sensors::RadarModel radar(sensors::RadarParams(), world.mounts().radar0, 1);
+  const sensors::RadarModel radar(params, world.mounts().radar0, 1);
 
   std::vector<int> points;
   double ms_grid = 0, ms_brute = 0, ms_cast = 0;
@@ -213,11 +213,14 @@ int main(int argc, char** argv) {
     return 0;
   }
   const int scans = argc > 1 ? std::max(1, std::atoi(argv[1])) : 100;
+  sensors::RadarParams params;
+  if (argc > 2) params.snr_at_1m_db = std::atof(argv[2]);
   std::printf("bench_radar: %d scans per scene, default radar parameters (64 angle bins, "
-              "2 rays per bin and axis), Release build\n", scans);
+              "2 rays per bin and axis), snr_at_1m_db %.1f, Release build\n", scans,
+              params.snr_at_1m_db);
   Case forest{"forest", {"forest", 1, {}}, {-40, 0.3, 1.5}, {40, 0.3, 1.5}, 3.0};
   Case indoor{"indoor", {"indoor", 1, {}}, {1.0, 3.0, 1.5}, {40.0, 3.0, 1.5}, 2.0};  // through the doors
-  Case field{"field", {"field", 1, {}}, {-100, 0, 3.0}, {100, 0, 3.0}, 11.0};
-  for (const Case& c : {forest, indoor, field}) run(c, scans);
+  Case field{"field", {"field", 1, {}}, {-100, 0, 5.5}, {100, 0, 5.5}, 11.0};  // as field1/2
+  for (const Case& c : {forest, indoor, field}) run(c, scans, params);
   return 0;
 }
