@@ -13,7 +13,8 @@ Reads (every file optional; what is missing is skipped and reported):
                                   t [s], px, py, pz (p_BR_B [m]), qx, qy, qz, qw (q_BR, Hamilton)
   extrinsics_truth.csv          the true radar extrinsic, same columns, one row (t ignored)
 Writes:
-  figures/xy.png                XY trajectories (axes follow the ground truth; a diverged
+  figures/xy.png                XY trajectories, each estimate aligned by its initial pose as
+                                for APE (axes follow the ground truth; a diverged
                                 estimate is clipped, not allowed to squash the plot)
   figures/radar_updates.png     radar points per scan and Doppler inliers per update over time,
                                 with the speed (as the paper's field figure)
@@ -54,6 +55,35 @@ def read_tum(path):
             if all(math.isfinite(x) for x in v):
                 rows.append(v)
     return rows
+
+
+def quat_to_matrix(qx, qy, qz, qw):
+    """Rotation matrix (rows) of a Hamilton quaternion."""
+    n = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw) or 1.0
+    x, y, z, w = qx / n, qy / n, qz / n, qw / n
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+
+
+def align_origin(rows, gt):
+    """Positions of `rows` after evo's origin alignment T = Q0 P0^-1 (the metrics' APE frame):
+    Q0 is the ground-truth pose nearest in time to the estimate's first pose."""
+    if not rows or not gt:
+        return [(r[1], r[2]) for r in rows]
+    t0 = rows[0][0]
+    q = min(gt, key=lambda g: abs(g[0] - t0))
+    rq = quat_to_matrix(*q[4:8])
+    rp = quat_to_matrix(*rows[0][4:8])
+    # R = Rq Rp^T, t = q_pos - R p_pos
+    r = [[sum(rq[i][k] * rp[j][k] for k in range(3)) for j in range(3)] for i in range(3)]
+    p0 = rows[0][1:4]
+    t = [q[1 + i] - sum(r[i][k] * p0[k] for k in range(3)) for i in range(3)]
+    out = []
+    for row in rows:
+        x = [sum(r[i][k] * row[1 + k] for k in range(3)) + t[i] for i in range(3)]
+        out.append((x[0], x[1]))
+    return out
 
 
 def read_csv(path, required):
@@ -142,7 +172,8 @@ def plot_xy(plt, run_dir, out, names, status):
                 label="ground truth")
         ax.plot(gt[0][1], gt[0][2], "ko", ms=6)
     for i, n, rows in estimates:
-        ax.plot([r[1] for r in rows], [r[2] for r in rows], "-", lw=1.2, color=colour(n, i),
+        xy = align_origin(rows, gt)
+        ax.plot([a for a, _ in xy], [b for _, b in xy], "-", lw=1.2, color=colour(n, i),
                 label=label(n, status))
     if gt:
         xs, ys = [r[1] for r in gt], [r[2] for r in gt]
