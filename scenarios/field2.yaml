@@ -7,7 +7,7 @@ groundtruth_rate_hz: 200
 scene:
   type: field
   seed: 2
-  params: {size_m: 600, objects: 12}
+  params: {size_m: 600, objects: 12, ground_reflectivity: 0.15}
 trajectory:
   type: waypoints
   speed_mps: 11.0

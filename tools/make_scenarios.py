@@ -122,10 +122,10 @@ def main():
                             rrxio=ok % (40, 5, 6))
     write(out, "field1", "Open field of low reflectivity and few objects: two laps of ~1260 m "
           "reaching 11.4 m/s, far beyond the radar's ±4 m/s Doppler limit.",
-          "  type: field\n  seed: 1\n  params: {size_m: 600, objects: 12}",
+          "  type: field\n  seed: 1\n  params: {size_m: 600, objects: 12, ground_reflectivity: 0.15}",
           ellipse_path(120.0, 80.0, 2, 24, 5.0, 1.0), 11.4, imu, field_expect)
     write(out, "field2", "Open field of low reflectivity: two laps of ~1260 m reaching 11 m/s.",
-          "  type: field\n  seed: 2\n  params: {size_m: 600, objects: 12}",
+          "  type: field\n  seed: 2\n  params: {size_m: 600, objects: 12, ground_reflectivity: 0.15}",
           ellipse_path(130.0, 70.0, 2, 24, 4.0, 1.0, direction=-1), 11.0, imu, field_expect)
 
 

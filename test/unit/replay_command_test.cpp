@@ -24,19 +24,21 @@ const std::string kTmp = std::string(RVIO_TEST_TMP_DIR) + "/replay_command";
 
 
 TEST(ReplayCommand, WritesTheRunFolderAndIsDeterministic) {
-  const std::string data = kTmp + "/resting";
-  fs::remove_all(kTmp);
+  // each test owns a subfolder of kTmp: ctest runs the tests of this file in parallel
+  const std::string root = kTmp + "/deterministic";
+  const std::string data = root + "/resting";
+  fs::remove_all(root);
   test_support::writeRestingDataset(data, 3.0);
   for (const char* out : {"a", "b"}) {
     const auto r = radvio({"replay", data, "--configs", "imu,rio,vio", "--no-figures", "--out",
-                           kTmp + "/" + out});
+                           root + "/" + out});
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
-  const std::string run = kTmp + "/a/resting";
+  const std::string run = root + "/a/resting";
   for (const char* f : {"groundtruth.tum", "imu.tum", "metrics.json"}) {
     EXPECT_TRUE(fs::exists(run + "/" + f)) << f;
   }
-  EXPECT_EQ(readFile(run + "/imu.tum"), readFile(kTmp + "/b/resting/imu.tum"));
+  EXPECT_EQ(readFile(run + "/imu.tum"), readFile(root + "/b/resting/imu.tum"));
   const eval::RunMetrics m = eval::readRunMetrics(run + "/metrics.json");
   ASSERT_EQ(m.configurations.size(), 3u);
   const eval::ConfigurationMetrics* imu = m.find("imu");
