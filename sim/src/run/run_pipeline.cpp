@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "rvio/eval/results_table.h"
+
 namespace rvio::sim {
 
 RunPipeline::RunPipeline(const std::vector<std::string>& configurations,
@@ -72,6 +74,8 @@ eval::RunMetrics writeRunResults(const std::string& dir, eval::RunOutput run,
     changed = true;
   }
   if (changed) eval::writeRunMetrics(dir + "/metrics.json", metrics);
+  // the paper's table for this one sequence (the suite writes it for all of them)
+  eval::writeResultsTable({metrics}, dir);
   return metrics;
 }
 
