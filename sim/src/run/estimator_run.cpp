@@ -8,6 +8,9 @@
 namespace rvio::sim {
 namespace {
 
+/// Doppler noise variance the harness gives the estimator, m²/s² (see makeEstimatorRun).
+constexpr double kHarnessDopplerVariance = 0.02;
+
 class EstimatorRun : public ConfigurationRun {
  public:
   EstimatorRun(const std::string& name, const estimator::EstimatorConfig& config)
@@ -101,7 +104,13 @@ std::unique_ptr<ConfigurationRun> makeEstimatorRun(const std::string& name,
   config.filter.camera = calibration.T_BC;
   config.filter.radar = calibration.T_BR;
   config.vision.enabled = name != "rio";
-  const auto fusion = estimator::radar::RadarFusionConfig::preset(name);
+  auto fusion = estimator::radar::RadarFusionConfig::preset(name);
+  // The simulated IWR6843 reports bearings on a 64-bin sine grid with SNR-dependent noise
+  // (σ_sin = sin 29° / √(2 SNR): 0.03–0.09 at 12–20 dB), so a point's radial speed errs by
+  // |v| σ_sin ≈ 0.1–0.3 m/s at 4 m/s, on top of the 0.133 m/s Doppler bins. The paper's 0.002 m²/s²
+  // (the library default, for the real sensor) is overconfident for it; 0.02 m²/s² (σ 0.14 m/s)
+  // cut forest1's rio APE from 6.5 to 1.7 m and radvio's drift from 1.11 to 0.64 cm/m.
+  fusion.doppler.noise_variance = kHarnessDopplerVariance;
   using estimator::radar::RadarMode;
   config.filter.radar_block = fusion.mode == RadarMode::kDopplerPerPoint && fusion.estimate_extrinsics;
   auto run = std::make_unique<EstimatorRun>(name, config);
