@@ -71,6 +71,8 @@ TEST(PipelineRun, ReplayOfTheRecordingEqualsTheLiveRun) {
   for (const auto& e : fs::directory_iterator(live)) {
     const std::string name = e.path().filename().string();
     if (e.path().extension() != ".tum" && e.path().extension() != ".csv") continue;
+    // the results table carries the run's wall-clock real-time factor, like metrics.json
+    if (name == "results.csv") continue;
     EXPECT_EQ(readFile(live + name), readFile(replay + name)) << name;
   }
   EXPECT_FALSE(readFile(live + "imu.tum").empty());
