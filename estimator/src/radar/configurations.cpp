@@ -39,12 +39,15 @@ OdometryConfig loadOdometryConfig(const std::string& path) {
   return out;
 }
 
-void attachRadarFusion(Estimator& estimator, const std::shared_ptr<RadarFusion>& fusion) {
+void attachRadarFusion(Estimator& estimator,
+                       const std::shared_ptr<RadarFusion>& fusion,
+                       RadarScanObserver observer) {
   estimator.setRadarHandler(
-      [fusion](Filter& filter, const ImuBuffer& imu, const RadarScan& scan, Health&) {
+      [fusion, observer](Filter& filter, const ImuBuffer& imu, const RadarScan& scan, Health&) {
         // the facade has propagated the state to the scan's mid-chirp time
         const Eigen::Vector3d omega_bar_B = imu.interpolate(filter.state().t_ns).gyr_B;
         const RadarScanReport report = fusion->update(filter.state(), scan, omega_bar_B);
+        if (observer) observer(scan, report);
         if (!report.processed) return false;
         if (fusion->config().mode == RadarMode::kEgoVelocity) {
           return report.velocity_update && *report.velocity_update == UpdateStatus::kAccepted;

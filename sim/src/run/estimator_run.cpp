@@ -3,7 +3,7 @@
 #include "estimator_run.h"
 
 #include "rvio/estimator/estimator.h"
-#include "rvio/estimator/radar/radar_fusion.h"
+#include "rvio/estimator/radar/configurations.h"
 
 namespace rvio::sim {
 namespace {
@@ -16,33 +16,20 @@ class EstimatorRun : public ConfigurationRun {
   EstimatorRun(const std::string& name, const estimator::EstimatorConfig& config)
       : name_(name), estimator_(config) {}
 
-  /// The radar part of the configuration: its scans fused by RadarFusion at mid-chirp (gyro
-  /// interpolated there), its voxel map initialising the depth of new features.
+  /// The radar part of the configuration (rvio/estimator/radar/configurations.h), with every
+  /// fused scan recorded for the run folder's radar-update figure.
   void attachRadar(const estimator::radar::RadarFusionConfig& fusion_config,
-                   const SensorExtrinsics& radar_prior, const PinholeIntrinsics& camera) {
-    fusion_ = std::make_unique<estimator::radar::RadarFusion>(fusion_config, radar_prior);
-    estimator_.setRadarHandler([this](estimator::Filter& filter, const estimator::ImuBuffer& imu,
-                                      const RadarScan& scan, estimator::Health&) {
-      const Eigen::Vector3d omega = imu.interpolate(fusion_->measurementTime(scan)).gyr_B;
-      const estimator::radar::RadarScanReport report = fusion_->update(filter.state(), scan, omega);
-      eval::RadarUpdateRecord record;
-      record.t_ns = scan.t_ns;
-      record.radar_points = static_cast<int>(scan.points.size());
-      record.doppler_inliers = report.doppler.accepted;
-      updates_.push_back(record);
-      return report.processed;
-    });
-    if (fusion_config.voxel_depth_init) {
-      estimator_.setDepthInitializer(
-          [this, camera](const estimator::FilterState& x,
-                         const estimator::Vec3& bearing_C) -> std::optional<estimator::DepthPrior> {
-            const std::optional<double> d = fusion_->featureDistance(x, bearing_C, camera);
-            if (!d) return std::nullopt;
-            estimator::DepthPrior prior;
-            prior.distance_m = *d;
-            return prior;
-          });
-    }
+                   const SensorExtrinsics& radar_prior) {
+    fusion_ = std::make_shared<estimator::radar::RadarFusion>(fusion_config, radar_prior);
+    estimator::radar::attachRadarFusion(
+        estimator_, fusion_,
+        [this](const RadarScan& scan, const estimator::radar::RadarScanReport& report) {
+          eval::RadarUpdateRecord record;
+          record.t_ns = scan.t_ns;
+          record.radar_points = static_cast<int>(scan.points.size());
+          record.doppler_inliers = report.doppler.accepted;
+          updates_.push_back(record);
+        });
   }
 
   void onImu(const ImuSample& m) override {
@@ -90,7 +77,7 @@ class EstimatorRun : public ConfigurationRun {
   std::string name_;
   estimator::Estimator estimator_;
   eval::Trajectory poses_;
-  std::unique_ptr<estimator::radar::RadarFusion> fusion_;
+  std::shared_ptr<estimator::radar::RadarFusion> fusion_;
   std::vector<eval::RadarUpdateRecord> updates_;
   std::vector<eval::ExtrinsicRecord> extrinsics_;
 };
@@ -99,22 +86,20 @@ class EstimatorRun : public ConfigurationRun {
 
 std::unique_ptr<ConfigurationRun> makeEstimatorRun(const std::string& name,
                                                    const DatasetCalibration& calibration) {
-  estimator::EstimatorConfig config;
-  if (calibration.camera) config.camera = *calibration.camera;
-  config.filter.camera = calibration.T_BC;
-  config.filter.radar = calibration.T_BR;
-  config.vision.enabled = name != "rio";
-  auto fusion = estimator::radar::RadarFusionConfig::preset(name);
+  estimator::radar::OdometryConfig config = estimator::radar::OdometryConfig::preset(name);
+  if (calibration.camera) config.estimator.camera = *calibration.camera;
+  config.estimator.filter.camera = calibration.T_BC;
+  config.estimator.filter.radar = calibration.T_BR;
   // The simulated IWR6843 reports bearings on a 64-bin sine grid with SNR-dependent noise
   // (σ_sin = sin 29° / √(2 SNR): 0.03–0.09 at 12–20 dB), so a point's radial speed errs by
   // |v| σ_sin ≈ 0.1–0.3 m/s at 4 m/s, on top of the 0.133 m/s Doppler bins. The paper's 0.002 m²/s²
   // (the library default, for the real sensor) is overconfident for it; 0.02 m²/s² (σ 0.14 m/s)
   // cut forest1's rio APE from 6.5 to 1.7 m and radvio's drift from 1.11 to 0.64 cm/m.
-  fusion.doppler.noise_variance = kHarnessDopplerVariance;
-  using estimator::radar::RadarMode;
-  config.filter.radar_block = fusion.mode == RadarMode::kDopplerPerPoint && fusion.estimate_extrinsics;
-  auto run = std::make_unique<EstimatorRun>(name, config);
-  if (fusion.mode != RadarMode::kOff) run->attachRadar(fusion, calibration.T_BR, config.camera);
+  config.radar.doppler.noise_variance = kHarnessDopplerVariance;
+  auto run = std::make_unique<EstimatorRun>(name, config.estimator);
+  if (config.radar.mode != estimator::radar::RadarMode::kOff) {
+    run->attachRadar(config.radar, calibration.T_BR);
+  }
   return run;
 }
 

@@ -11,6 +11,7 @@
 // (estimator_config.h) and a `radar:` section (readRadarFusionConfig) override it.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -46,6 +47,11 @@ Odometry makeOdometry(const OdometryConfig& config);
 
 /// Installs `fusion` on an existing estimator: its radar handler (mid-chirp gyro, update,
 /// counters) and, when voxel_depth_init, the depth initializer of new features.
-void attachRadarFusion(Estimator& estimator, const std::shared_ptr<RadarFusion>& fusion);
+/// Called after every fused scan with its report (for logs and figures); may be empty.
+using RadarScanObserver = std::function<void(const RadarScan&, const RadarScanReport&)>;
+
+void attachRadarFusion(Estimator& estimator,
+                       const std::shared_ptr<RadarFusion>& fusion,
+                       RadarScanObserver observer = {});
 
 }  // namespace rvio::estimator::radar
