@@ -55,6 +55,29 @@ void writeExtrinsicsCsv(const std::string& path, const std::vector<ExtrinsicReco
   close(std::move(f), path);
 }
 
+std::vector<ExtrinsicError> extrinsicErrors(const std::vector<ExtrinsicRecord>& estimate,
+                                            const ExtrinsicRecord& truth) {
+  std::vector<ExtrinsicError> out;
+  out.reserve(estimate.size());
+  const Eigen::Quaterniond q_true_inv = truth.q_BR.normalized().conjugate();
+  for (const ExtrinsicRecord& r : estimate) {
+    const Eigen::Quaterniond d = q_true_inv * r.q_BR.normalized();
+    // angle of the shorter way round: 2 atan2(|vec|, |w|)
+    const double angle = 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
+    out.push_back({r.t_ns, angle * 180.0 / M_PI, (r.p_BR_B - truth.p_BR_B).norm()});
+  }
+  return out;
+}
+
+void writeExtrinsicErrorCsv(const std::string& path, const std::vector<ExtrinsicError>& rows) {
+  File f = open(path);
+  std::fprintf(f.get(), "t,rotation_error_deg,translation_error_m\n");
+  for (const ExtrinsicError& e : rows) {
+    std::fprintf(f.get(), "%.9f,%.6f,%.6f\n", nsToSeconds(e.t_ns), e.rotation_deg, e.translation_m);
+  }
+  close(std::move(f), path);
+}
+
 RunMetrics writeRunFolder(const std::string& dir, const RunOutput& run, EvaluationOptions options) {
   namespace fs = std::filesystem;
   fs::create_directories(dir);
@@ -77,6 +100,10 @@ RunMetrics writeRunFolder(const std::string& dir, const RunOutput& run, Evaluati
       writeRadarUpdatesCsv(path(c.name + "_updates.csv"), c.radar_updates);
     if (!c.radar_extrinsic.empty()) {
       writeExtrinsicsCsv(path(c.name + "_extrinsics.csv"), c.radar_extrinsic);
+      if (run.radar_extrinsic_truth) {
+        writeExtrinsicErrorCsv(path(c.name + "_extrinsic_error.csv"),
+                               extrinsicErrors(c.radar_extrinsic, *run.radar_extrinsic_truth));
+      }
     }
     ConfigurationMetrics m = evaluateConfiguration(
         c.name, run.ground_truth, c.estimate, options, c.estimator_reported_divergence);

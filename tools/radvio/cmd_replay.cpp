@@ -23,12 +23,14 @@ int runReplay(const std::vector<std::string>& args) {
       .option("configs", "LIST", "comma-separated configurations", "rio,vio,radvio,rrxio")
       .option("name", "NAME", "run folder name (default: the dataset's name)")
       .flag("no-figures", "skip the matplotlib figures");
+  addEstimatorOptions(p);
   try {
     if (!p.parse(args)) return 0;
     const auto configs = parseConfigurationList(p.get("configs"));
+    const sim::EstimatorSettings settings = estimatorSettings(p);
     const auto t0 = std::chrono::steady_clock::now();
     const sim::DatasetReader dataset(p.positionals()[0]);
-    sim::RunPipeline pipeline(configs, dataset.calibration());
+    sim::RunPipeline pipeline(configs, dataset.calibration(), settings);
     dataset.play(pipeline);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

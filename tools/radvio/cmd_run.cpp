@@ -39,6 +39,7 @@ int runRun(const std::vector<std::string>& args) {
       .option("progress", "FILE", "rewrite FILE with 'sim_s total_s wall_s' every simulated second")
       .flag("no-figures", "skip the matplotlib figures")
       .flag("check", "exit 3 if the scenario's expected outcome is not met");
+  addEstimatorOptions(p);
   try {
     if (!p.parse(args)) return 0;
     const auto configs = parseConfigurationList(p.get("configs"));
@@ -47,7 +48,8 @@ int runRun(const std::vector<std::string>& args) {
       scenario.seed = static_cast<uint64_t>(p.getInt("seed", 0, 9'000'000'000'000'000'000LL));
     }
     const sim::DatasetCalibration calibration = sim::scenarioCalibration(scenario);
-    sim::RunPipeline pipeline(configs, calibration);
+    scenario.estimator = estimatorSettings(p, scenario.estimator);
+    sim::RunPipeline pipeline(configs, calibration, scenario.estimator);
     const std::string progress_file = p.has("progress") ? p.get("progress") : "";
     const sim::FlightRecord flight =
         sim::flyScenario(scenario, pipeline, [&](const sim::FlightProgress& fp) {

@@ -31,6 +31,29 @@ std::vector<std::string> parseConfigurationList(const std::string& list) {
   return out;
 }
 
+void addEstimatorOptions(ArgParser& p) {
+  p.option("radar-prior-error-deg", "X,Y,Z",
+           "perturb every estimator's radar rotation prior by this rotation vector (degrees,\n"
+           "radar frame, q_BR ⊗ Exp(θ)), e.g. 0,80,0 (the paper's 80° about the radar y axis);\n"
+           "replaces the scenario's estimator.radar_rotation_prior_error_deg");
+}
+
+sim::EstimatorSettings estimatorSettings(const ArgParser& p, sim::EstimatorSettings base) {
+  if (!p.has("radar-prior-error-deg")) return base;
+  const std::string text = p.get("radar-prior-error-deg");
+  Eigen::Vector3d v;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v.x(), &v.y(), &v.z(), &tail) != 3) {
+    throw UsageError("--radar-prior-error-deg: expected X,Y,Z (three numbers), got '" + text + "'");
+  }
+  const std::string problem = sim::checkRotationPriorError(v);
+  if (!problem.empty()) {
+    throw UsageError("--radar-prior-error-deg: must be " + problem + ", got '" + text + "'");
+  }
+  base.radar_rotation_prior_error_deg = v;
+  return base;
+}
+
 namespace {
 std::string cell(const std::optional<double>& x, const char* format) {
   if (!x) return "-";
@@ -38,6 +61,19 @@ std::string cell(const std::optional<double>& x, const char* format) {
   std::snprintf(buf, sizeof buf, format, *x);
   return buf;
 }
+// "radar rotation error: 80.0° at start, 12.3° at +5 s, ..., 0.8° final (t 190.2 s)"
+void printExtrinsicErrors(const std::string& name, const std::vector<eval::ExtrinsicError>& e) {
+  if (e.empty()) return;
+  std::printf("  %-7s radar rotation error: %.1f° at start", name.c_str(), e.front().rotation_deg);
+  size_t i = 0;
+  for (const double after_s : {5.0, 10.0, 30.0}) {
+    const TimeNs t = e.front().t_ns + secondsToNs(after_s);
+    while (i + 1 < e.size() && e[i].t_ns < t) ++i;
+    if (e[i].t_ns >= t) std::printf(", %.2f° at +%.0f s", e[i].rotation_deg, after_s);
+  }
+  std::printf(", %.2f° final (t %.1f s)\n", e.back().rotation_deg, nsToSeconds(e.back().t_ns));
+}
+
 }  // namespace
 
 eval::RunMetrics finishRun(const std::string& run_dir, const eval::RunOutput& run,
@@ -52,6 +88,11 @@ eval::RunMetrics finishRun(const std::string& run_dir, const eval::RunOutput& ru
                 cell(c.rpe10_m, "%.3f").c_str(), cell(c.drift_cm_per_m, "%.2f").c_str(),
                 cell(c.ms_per_image, "%.2f").c_str(), cell(c.ms_per_radar_scan, "%.3f").c_str(),
                 c.failed ? "  reason: " : "", c.failed ? c.failure_reason.c_str() : "");
+  }
+  if (run.radar_extrinsic_truth) {
+    for (const eval::ConfigurationOutput& c : pipeline.outputs()) {
+      printExtrinsicErrors(c.name, eval::extrinsicErrors(c.radar_extrinsic, *run.radar_extrinsic_truth));
+    }
   }
   if (figures) {
     const eval::ProcessResult r =

@@ -4,12 +4,18 @@
 #include <string>
 #include <vector>
 
+#include "args.h"
 #include "rvio/sim/run_pipeline.h"
 
 namespace rvio::tools {
 
 /// "rio,vio" -> {"rio", "vio"}; throws UsageError naming an unknown or repeated configuration.
 std::vector<std::string> parseConfigurationList(const std::string& list);
+
+/// Declares --radar-prior-error-deg on `p` (shared by run and replay).
+void addEstimatorOptions(ArgParser& p);
+/// `base` with the options of addEstimatorOptions applied; throws UsageError on a bad value.
+sim::EstimatorSettings estimatorSettings(const ArgParser& p, sim::EstimatorSettings base = {});
 
 /// Writes the run folder (metrics.json, TUM files, CSVs), draws its figures unless `figures` is
 /// false, and prints one line per configuration. Returns the metrics.

@@ -17,7 +17,8 @@ const std::vector<std::string>& knownConfigurationNames() {
 }
 
 std::unique_ptr<ConfigurationRun> makeConfigurationRun(const std::string& name,
-                                                       const DatasetCalibration& calibration) {
+                                                       const DatasetCalibration& calibration,
+                                                       const EstimatorSettings& settings) {
   const auto& known = knownConfigurationNames();
   if (std::find(known.begin(), known.end(), name) == known.end()) {
     std::string list;
@@ -33,7 +34,7 @@ std::unique_ptr<ConfigurationRun> makeConfigurationRun(const std::string& name,
   if (needs_radar && !calibration.radar) {
     throw std::runtime_error(name + " needs a radar and the run has none");
   }
-  return makeEstimatorRun(name, calibration);
+  return makeEstimatorRun(name, calibration, settings);
 }
 
 }  // namespace rvio::sim

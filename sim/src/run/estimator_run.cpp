@@ -85,11 +85,13 @@ class EstimatorRun : public ConfigurationRun {
 }  // namespace
 
 std::unique_ptr<ConfigurationRun> makeEstimatorRun(const std::string& name,
-                                                   const DatasetCalibration& calibration) {
+                                                   const DatasetCalibration& calibration,
+                                                   const EstimatorSettings& settings) {
   estimator::radar::OdometryConfig config = estimator::radar::OdometryConfig::preset(name);
   if (calibration.camera) config.estimator.camera = *calibration.camera;
   config.estimator.filter.camera = calibration.T_BC;
-  config.estimator.filter.radar = calibration.T_BR;
+  const SensorExtrinsics radar_prior = radarPrior(calibration.T_BR, settings);
+  config.estimator.filter.radar = radar_prior;
   // The simulated IWR6843 reports bearings on a 64-bin sine grid with SNR-dependent noise
   // (σ_sin = sin 29° / √(2 SNR): 0.03–0.09 at 12–20 dB), so a point's radial speed errs by
   // |v| σ_sin ≈ 0.1–0.3 m/s at 4 m/s, on top of the 0.133 m/s Doppler bins. The paper's 0.002 m²/s²
@@ -98,7 +100,7 @@ std::unique_ptr<ConfigurationRun> makeEstimatorRun(const std::string& name,
   config.radar.doppler.noise_variance = kHarnessDopplerVariance;
   auto run = std::make_unique<EstimatorRun>(name, config.estimator);
   if (config.radar.mode != estimator::radar::RadarMode::kOff) {
-    run->attachRadar(config.radar, calibration.T_BR);
+    run->attachRadar(config.radar, radar_prior);
   }
   return run;
 }

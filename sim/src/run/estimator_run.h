@@ -7,6 +7,7 @@ namespace rvio::sim {
 
 /// Throws std::runtime_error for a configuration the facade cannot run yet.
 std::unique_ptr<ConfigurationRun> makeEstimatorRun(const std::string& name,
-                                                   const DatasetCalibration& calibration);
+                                                   const DatasetCalibration& calibration,
+                                                   const EstimatorSettings& settings);
 
 }  // namespace rvio::sim

@@ -8,7 +8,8 @@
 namespace rvio::sim {
 
 RunPipeline::RunPipeline(const std::vector<std::string>& configurations,
-                         const DatasetCalibration& calibration) {
+                         const DatasetCalibration& calibration,
+                         const EstimatorSettings& settings) {
   for (const std::string& name : configurations) {
     for (const Entry& e : entries_) {
       if (e.name == name) throw std::invalid_argument("configuration '" + name + "' given twice");
@@ -20,7 +21,7 @@ RunPipeline::RunPipeline(const std::vector<std::string>& configurations,
     Entry e;
     e.name = name;
     try {
-      e.run = makeConfigurationRun(name, calibration);
+      e.run = makeConfigurationRun(name, calibration, settings);
     } catch (const std::exception& ex) {
       e.build_failure = ex.what();
     }

@@ -57,6 +57,8 @@ Scenario readScenario(const YAML::Node& root, config::Diagnostics& diag, const s
     checkDivides(camera, "rate_hz", s.sensors.camera->rate_hz, s.physics_rate_hz,
                  "frames are rendered on physics steps");
   }
+  config::MapReader estimator = r.map("estimator");
+  readEstimatorSettings(estimator, s.estimator);
   config::MapReader expected = r.map("expected");
   readExpectedOutcome(expected, s.expected);
   r.finish();
@@ -102,6 +104,7 @@ std::string scenarioToYaml(const Scenario& s) {
   section("quadrotor", [&] { writeQuadrotorParams(out, s.quadrotor); });
   section("controller", [&] { writeControllerGains(out, s.controller); });
   section("sensors", [&] { writeSensorSettings(out, s.sensors, s.mounts); });
+  section("estimator", [&] { writeEstimatorSettings(out, s.estimator); });
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

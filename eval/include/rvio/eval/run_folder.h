@@ -4,6 +4,7 @@
 //   groundtruth.tum, <config>.tum                     TUM trajectories
 //   <config>_updates.csv   t,radar_points,doppler_inliers,speed     one row per radar update
 //   <config>_extrinsics.csv, extrinsics_truth.csv     t,px,py,pz,qx,qy,qz,qw   (p_BR_B, q_BR)
+//   <config>_extrinsic_error.csv   t,rotation_error_deg,translation_error_m   (when the truth is known)
 //   metrics.json                                      scored here with evaluateConfiguration
 #pragma once
 
@@ -58,5 +59,16 @@ RunMetrics writeRunFolder(const std::string& dir,
 
 void writeRadarUpdatesCsv(const std::string& path, const std::vector<RadarUpdateRecord>& rows);
 void writeExtrinsicsCsv(const std::string& path, const std::vector<ExtrinsicRecord>& rows);
+
+/// Error of an extrinsic estimate to the truth: the angle of q_true⁻¹ ⊗ q_est (degrees, in
+/// [0, 180]) and |p_est − p_true| (m).
+struct ExtrinsicError {
+  TimeNs t_ns = 0;
+  double rotation_deg = 0.0;
+  double translation_m = 0.0;
+};
+std::vector<ExtrinsicError> extrinsicErrors(const std::vector<ExtrinsicRecord>& estimate,
+                                            const ExtrinsicRecord& truth);
+void writeExtrinsicErrorCsv(const std::string& path, const std::vector<ExtrinsicError>& rows);
 
 }  // namespace rvio::eval

@@ -15,6 +15,7 @@
 
 #include "rvio/eval/run_folder.h"
 #include "rvio/sim/dataset.h"
+#include "rvio/sim/estimator_settings.h"
 #include "rvio/sim/message_stream.h"
 
 namespace rvio::sim {
@@ -36,8 +37,10 @@ const std::vector<std::string>& knownConfigurationNames();
 /// configuration it rejects) or is not wired yet; the run records that as the configuration's
 /// failure. vio runs the estimator facade (rvio/estimator/estimator.h); rio, radvio and rrxio
 /// wait for the radar fusion to be wired to it (src/run/estimator_run.cpp).
+/// `settings` (e.g. a perturbed radar rotation prior) apply to every estimator configuration.
 std::unique_ptr<ConfigurationRun> makeConfigurationRun(const std::string& name,
-                                                       const DatasetCalibration& calibration);
+                                                       const DatasetCalibration& calibration,
+                                                       const EstimatorSettings& settings = {});
 
 /// The strapdown stand-in: p, v, q integrated from the IMU (trapezoidal on the body rates, mean
 /// specific force over the interval), started at rest with roll and pitch from the first second's

@@ -18,7 +18,8 @@ class RunPipeline : public MessageSink {
   /// Builds every configuration from `calibration`; one that cannot be built is recorded as failed
   /// with the reason. Throws std::invalid_argument for an unknown configuration name.
   RunPipeline(const std::vector<std::string>& configurations,
-              const DatasetCalibration& calibration);
+              const DatasetCalibration& calibration,
+              const EstimatorSettings& settings = {});
   ~RunPipeline() override;
 
   /// A consumer that is not a configuration (e.g. a DatasetWriter): fed after them, not scored.

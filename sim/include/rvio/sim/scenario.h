@@ -22,6 +22,7 @@
 //   quadrotor: {mass_kg: 1.3, ...} # optional, see QuadrotorParams
 //   controller: {...}              # optional, see ControllerGains
 //   sensors: {imu: {...}}          # see sensor_settings.h
+//   estimator: {radar_rotation_prior_error_deg: [0, 80, 0]}   # optional, estimator_settings.h
 #pragma once
 
 #include <Eigen/Core>
@@ -31,6 +32,7 @@
 
 #include "rvio/scenes/scene.h"
 #include "rvio/sim/controller.h"
+#include "rvio/sim/estimator_settings.h"
 #include "rvio/sim/expected_outcome.h"
 #include "rvio/sim/quadrotor.h"
 #include "rvio/sim/sensor_settings.h"
@@ -69,6 +71,7 @@ struct Scenario {
   ControllerGains controller;
   SensorMounts mounts;
   SensorSettings sensors;
+  EstimatorSettings estimator;  ///< `estimator:` what the harness changes in the estimators
   ExpectedOutcome expected;  ///< `expected:` (expected_outcome.h)
 
   TimeNs stepNs() const { return kNsPerSecond / physics_rate_hz; }
