@@ -109,8 +109,10 @@ RunMetrics writeRunFolder(const std::string& dir, const RunOutput& run, Evaluati
         c.name, run.ground_truth, c.estimate, options, c.estimator_reported_divergence);
     m.ms_per_image = c.ms_per_image;
     m.ms_per_radar_scan = c.ms_per_radar_scan;
+    m.rejected = c.rejected;
     metrics.configurations.push_back(m);
   }
+  metrics.faults = run.faults;
   writeRunMetrics(path("metrics.json"), metrics);
   return metrics;
 }

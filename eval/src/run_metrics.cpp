@@ -1,5 +1,6 @@
 #include "rvio/eval/run_metrics.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -183,6 +184,20 @@ class Reader {
     return s;
   }
 
+  /// An optional object of whole non-negative numbers ({"imu_duplicate": 3, ...}).
+  std::map<std::string, int64_t> counts(const std::string& key) const {
+    std::map<std::string, int64_t> out;
+    const Json* v = get(key);
+    if (!v || v->isNull()) return out;
+    const Reader r = child(*v, key);
+    for (const auto& [name, value] : v->members()) {
+      const auto x = r.number(name);
+      if (!x || *x < 0 || *x != std::floor(*x)) r.error(name, "must be a whole number >= 0");
+      out[name] = static_cast<int64_t>(*x);
+    }
+    return out;
+  }
+
   const Json* configurations() const {
     const Json* v = get("configurations");
     if (!v) error("configurations", "is required");
@@ -194,6 +209,12 @@ class Reader {
   const Json& obj_;
   std::string file_, prefix_;
 };
+
+Json countsJson(const std::map<std::string, int64_t>& counts) {
+  Json j = Json::object();
+  for (const auto& [name, n] : counts) j.set(name, static_cast<long long>(n));
+  return j;
+}
 
 }  // namespace
 
@@ -219,9 +240,11 @@ Json toJson(const RunMetrics& metrics) {
     cj.set("ape", statsJson(c.ape));
     cj.set("rpe10", statsJson(c.rpe10));
     cj.set("rpe10_all_pairs", statsJson(c.rpe10_all_pairs));
+    if (!c.rejected.empty()) cj.set("rejected", countsJson(c.rejected));
     configs.set(c.name, cj);
   }
   j.set("configurations", configs);
+  if (!metrics.faults.empty()) j.set("faults", countsJson(metrics.faults));
   return j;
 }
 
@@ -258,8 +281,10 @@ RunMetrics runMetricsFromJson(const Json& json, const std::string& source) {
     cm.ape = c.stats("ape");
     cm.rpe10 = c.stats("rpe10");
     cm.rpe10_all_pairs = c.stats("rpe10_all_pairs");
+    cm.rejected = c.counts("rejected");
     m.configurations.push_back(cm);
   }
+  m.faults = r.counts("faults");
   return m;
 }
 

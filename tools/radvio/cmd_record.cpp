@@ -22,6 +22,10 @@ int runRecord(const std::vector<std::string>& args) {
     if (!p.parse(args)) return 0;
     if (!p.has("out")) throw UsageError("--out DATASET is required");
     sim::Scenario scenario = sim::loadScenario(p.positionals()[0]);
+    if (scenario.faults.any()) {
+      std::printf("note: the scenario's faults: are applied by radvio run only; the recording is "
+                  "the undamaged stream\n");
+    }
     if (p.has("seed")) {
       scenario.seed = static_cast<uint64_t>(p.getInt("seed", 0, 9'000'000'000'000'000'000LL));
     }

@@ -8,6 +8,7 @@
 #include "run_common.h"
 #include "rvio/config/yaml_config.h"
 #include "rvio/sim/expected_outcome.h"
+#include "rvio/sim/faults.h"
 #include "rvio/sim/live_run.h"
 
 namespace rvio::tools {
@@ -21,6 +22,12 @@ void writeProgress(const std::string& path, const sim::FlightProgress& p) {
     out << p.sim_s << " " << p.total_s << " " << p.wall_s << "\n";
   }
   std::rename(tmp.c_str(), path.c_str());
+}
+
+void printFaultReport(const sim::FaultCounts& counts) {
+  std::string line;
+  for (const auto& [name, n] : counts) line += " " + name + "=" + std::to_string(n);
+  std::printf("  faults injected:%s\n", line.empty() ? " none happened" : line.c_str());
 }
 
 int runRun(const std::vector<std::string>& args) {
@@ -47,17 +54,20 @@ int runRun(const std::vector<std::string>& args) {
     if (p.has("seed")) {
       scenario.seed = static_cast<uint64_t>(p.getInt("seed", 0, 9'000'000'000'000'000'000LL));
     }
-    const sim::DatasetCalibration calibration = sim::scenarioCalibration(scenario);
     scenario.estimator = estimatorSettings(p, scenario.estimator);
-    sim::RunPipeline pipeline(configs, calibration, scenario.estimator);
+    sim::RunPipeline pipeline(configs, sim::scenarioCalibration(scenario), scenario.estimator);
+    sim::FaultInjector faults(scenario.faults, scenario.seed, pipeline);
     const std::string progress_file = p.has("progress") ? p.get("progress") : "";
     const sim::FlightRecord flight =
-        sim::flyScenario(scenario, pipeline, [&](const sim::FlightProgress& fp) {
+        sim::flyScenario(scenario, faults, [&](const sim::FlightProgress& fp) {
           if (!progress_file.empty()) writeProgress(progress_file, fp);
         });
+    faults.finish();
     const sim::DatasetInfo info = sim::datasetInfo(scenario, flight);
-    const eval::RunOutput run = sim::runOutput(scenario.name, info, flight.calibration,
-                                               flight.ground_truth, flight.realTimeFactor());
+    eval::RunOutput run = sim::runOutput(scenario.name, info, flight.calibration,
+                                         flight.ground_truth, flight.realTimeFactor());
+    run.faults = faults.counts();
+    if (scenario.faults.any()) printFaultReport(faults.counts());
     const eval::RunMetrics m =
         finishRun(p.get("out") + "/" + scenario.name, run, pipeline, !p.has("no-figures"));
     std::printf("  flight: %.1f s in %.1f s wall, %llu IMU samples, %llu images, %llu radar scans\n",

@@ -88,6 +88,11 @@ eval::RunMetrics finishRun(const std::string& run_dir, const eval::RunOutput& ru
                 cell(c.rpe10_m, "%.3f").c_str(), cell(c.drift_cm_per_m, "%.2f").c_str(),
                 cell(c.ms_per_image, "%.2f").c_str(), cell(c.ms_per_radar_scan, "%.3f").c_str(),
                 c.failed ? "  reason: " : "", c.failed ? c.failure_reason.c_str() : "");
+    std::string rejected;
+    for (const auto& [name, n] : c.rejected) {
+      if (n > 0) rejected += " " + name + "=" + std::to_string(n);
+    }
+    if (!rejected.empty()) std::printf("          rejected:%s\n", rejected.c_str());
   }
   if (run.radar_extrinsic_truth) {
     for (const eval::ConfigurationOutput& c : pipeline.outputs()) {

@@ -2,6 +2,8 @@
 // configuration, fed every message, its outputs collected as the configuration's trajectory.
 #include "estimator_run.h"
 
+#include <map>
+
 #include "rvio/estimator/estimator.h"
 #include "rvio/estimator/radar/configurations.h"
 
@@ -10,6 +12,16 @@ namespace {
 
 /// Doppler noise variance the harness gives the estimator, m²/s² (see makeEstimatorRun).
 constexpr double kHarnessDopplerVariance = 0.02;
+
+/// Every input the estimator rejected, by its Health counter's name (metrics.json "rejected").
+std::map<std::string, int64_t> rejectedCounts(const estimator::Health& h) {
+  return {{"imu_nonfinite", h.imu_nonfinite},   {"imu_duplicate", h.imu_duplicate},
+          {"imu_out_of_order", h.imu_out_of_order}, {"images_empty", h.images_empty},
+          {"images_wrong_size", h.images_wrong_size}, {"images_black", h.images_black},
+          {"images_late", h.images_late},       {"radar_invalid", h.radar_invalid},
+          {"radar_late", h.radar_late},         {"radar_ignored", h.radar_ignored},
+          {"before_init", h.before_init}};
+}
 
 class EstimatorRun : public ConfigurationRun {
  public:
@@ -51,6 +63,7 @@ class EstimatorRun : public ConfigurationRun {
     out.estimator_reported_divergence = estimator_.health().diverged;
     out.radar_updates = updates_;
     out.radar_extrinsic = extrinsics_;
+    out.rejected = rejectedCounts(estimator_.health());
     return out;
   }
 

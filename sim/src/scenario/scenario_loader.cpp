@@ -59,6 +59,8 @@ Scenario readScenario(const YAML::Node& root, config::Diagnostics& diag, const s
   }
   config::MapReader estimator = r.map("estimator");
   readEstimatorSettings(estimator, s.estimator);
+  config::MapReader faults = r.map("faults");
+  readFaultSettings(faults, s.faults);
   config::MapReader expected = r.map("expected");
   readExpectedOutcome(expected, s.expected);
   r.finish();
@@ -105,6 +107,7 @@ std::string scenarioToYaml(const Scenario& s) {
   section("controller", [&] { writeControllerGains(out, s.controller); });
   section("sensors", [&] { writeSensorSettings(out, s.sensors, s.mounts); });
   section("estimator", [&] { writeEstimatorSettings(out, s.estimator); });
+  if (s.faults.any()) section("faults", [&] { writeFaultSettings(out, s.faults); });
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -37,6 +37,7 @@ struct ConfigurationOutput {
   std::optional<double> ms_per_image, ms_per_radar_scan;
   std::vector<RadarUpdateRecord> radar_updates;  ///< empty: no _updates.csv
   std::vector<ExtrinsicRecord> radar_extrinsic;  ///< empty: no _extrinsics.csv
+  std::map<std::string, int64_t> rejected;  ///< the estimator's rejection counters (metrics.json)
 };
 
 struct RunOutput {
@@ -48,6 +49,7 @@ struct RunOutput {
   std::string drift_variant = "final";  ///< "return_to_start" for the fog loops
   std::optional<ExtrinsicRecord> radar_extrinsic_truth;
   std::vector<ConfigurationOutput> configurations;
+  std::map<std::string, int64_t> faults;  ///< what a fault injector did (metrics.json "faults")
 };
 
 /// Writes every file of the run into `dir` (created), scores each configuration against the

@@ -8,7 +8,12 @@
 //       "radvio": { "status": "ok" | "failed", "reason": "..." (when failed),
 //                   "ape_m", "rpe10_m", "rpe10_all_pairs_m", "drift_cm_per_m",
 //                   "return_to_start_cm_per_m", "ms_per_image", "ms_per_radar_scan",
-//                   "ape": {stats}, "rpe10": {stats}, "rpe10_all_pairs": {stats} }, ... } }
+//                   "ape": {stats}, "rpe10": {stats}, "rpe10_all_pairs": {stats},
+//                   "rejected": {"imu_duplicate": 3, "images_black": 40, ...} }, ... },
+//     "faults": {"camera_blackout_images": 40, "dropped_imu": 12, ...} }   // when faults were injected
+// "rejected": the estimator's cumulative rejection counters (rvio::estimator::Health), all of them
+// (zeros included) when the configuration reported them; "faults": what the harness's fault
+// injector did to the stream (rvio/sim/faults.h). Both optional: absent in older files.
 //   {stats} = { "rmse", "mean", "median", "std", "min", "max", "sse", "count" }
 //
 // ape_m, rpe10_m, rpe10_all_pairs_m are RMSEs: APE after origin alignment; RPE over 10 m,
@@ -17,6 +22,8 @@
 // the results table shows × for it regardless.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +43,7 @@ struct ConfigurationMetrics {
   std::optional<double> ape_m, rpe10_m, rpe10_all_pairs_m, drift_cm_per_m, return_to_start_cm_per_m,
       ms_per_image, ms_per_radar_scan;
   std::optional<ErrorStats> ape, rpe10, rpe10_all_pairs;
+  std::map<std::string, int64_t> rejected;  ///< the estimator's rejection counters by name
 };
 
 struct RunMetrics {
@@ -43,6 +51,7 @@ struct RunMetrics {
   std::optional<double> length_m, duration_s, real_time_factor;
   std::string drift_variant = "final";  ///< or "return_to_start" (fog loops, the paper's protocol)
   std::vector<ConfigurationMetrics> configurations;
+  std::map<std::string, int64_t> faults;  ///< injected faults by name (empty: none)
 
   const ConfigurationMetrics* find(const std::string& name) const;
 };

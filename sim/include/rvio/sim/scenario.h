@@ -23,6 +23,7 @@
 //   controller: {...}              # optional, see ControllerGains
 //   sensors: {imu: {...}}          # see sensor_settings.h
 //   estimator: {radar_rotation_prior_error_deg: [0, 80, 0]}   # optional, estimator_settings.h
+//   faults: {...}                  # optional sensor faults applied by radvio run, see faults.h
 #pragma once
 
 #include <Eigen/Core>
@@ -34,6 +35,7 @@
 #include "rvio/sim/controller.h"
 #include "rvio/sim/estimator_settings.h"
 #include "rvio/sim/expected_outcome.h"
+#include "rvio/sim/faults.h"
 #include "rvio/sim/quadrotor.h"
 #include "rvio/sim/sensor_settings.h"
 #include "rvio/sim/simulation.h"
@@ -72,6 +74,7 @@ struct Scenario {
   SensorMounts mounts;
   SensorSettings sensors;
   EstimatorSettings estimator;  ///< `estimator:` what the harness changes in the estimators
+  FaultSettings faults;      ///< `faults:` (faults.h), applied by radvio run
   ExpectedOutcome expected;  ///< `expected:` (expected_outcome.h)
 
   TimeNs stepNs() const { return kNsPerSecond / physics_rate_hz; }
