@@ -7,6 +7,7 @@
 
 #include "rvio/sim/expected_outcome.h"
 #include "rvio/sim/scenario.h"
+#include "rvio/sim/trajectory.h"
 
 namespace rvio::sim {
 namespace {
@@ -87,6 +88,58 @@ TEST(ScenarioFiles, ConditionsReachTheSensors) {
 TEST(ScenarioFiles, FieldReachesBeyondTheDopplerLimit) {
   EXPECT_EQ(YAML::LoadFile(kDir + "field1.yaml")["trajectory"]["speed_mps"].as<double>(), 11.4);
   EXPECT_EQ(YAML::LoadFile(kDir + "field2.yaml")["trajectory"]["speed_mps"].as<double>(), 11.0);
+}
+
+}  // namespace
+}  // namespace rvio::sim
+
+namespace rvio::sim {
+namespace {
+
+// scenarios/short/: the ten sequences cut down for the ctest scenario tests
+// (test/scenario/short_scenarios_test.cpp): same scene and conditions, 20-60 s of flight, and an
+// expected outcome that can fail (every configuration ok with bounds, or failed).
+TEST(ScenarioFiles, TenShortScenariosWithTheSceneAndConditionsOfTheirSequence) {
+  for (const char* paper : {"forest1", "forest2", "forest3", "forest4", "indoor_dark1",
+                            "indoor_dark2", "indoor_fog1", "indoor_fog2", "field1", "field2"}) {
+    const std::string name = std::string(paper) + "_short";
+    const std::string file = kDir + "short/" + name + ".yaml";
+    SCOPED_TRACE(file);
+    Scenario s;
+    ASSERT_NO_THROW(s = loadScenario(file));
+    EXPECT_EQ(s.name, name);
+    const YAML::Node full = YAML::LoadFile(kDir + paper + ".yaml"), cut = YAML::LoadFile(file);
+    for (const char* key : {"scene", "sensors", "seed"}) {
+      EXPECT_EQ(YAML::Dump(cut[key]), YAML::Dump(full[key])) << key;
+    }
+    const auto trajectory = makeTrajectory(s.trajectory);
+    const double flight_s = nsToSeconds(flightDurationNs(s, *trajectory));
+    EXPECT_GE(flight_s, 20.0);
+    EXPECT_LE(flight_s, 60.0);
+    double max_speed = 0;
+    for (TimeNs t = 0; t < trajectory->durationNs(); t += kNsPerSecond / 20) {
+      max_speed = std::max(max_speed, trajectory->at(t).v_I.norm());
+    }
+    const std::string p(paper);
+    if (p.rfind("field", 0) == 0) {
+      EXPECT_GT(max_speed, 8.0);  // past the ±4 m/s Doppler limit
+    }
+    const bool fog = p.rfind("indoor_fog", 0) == 0;
+    if (fog) {  // still a loop that returns to its start
+      const Eigen::Vector3d start = trajectory->at(0).p_I;
+      EXPECT_LT((trajectory->at(trajectory->durationNs()).p_I - start).norm(), 1e-6);
+    }
+    EXPECT_EQ(s.expected.drift_variant, fog ? "return_to_start" : "final");
+    ASSERT_EQ(s.expected.configurations.size(), 4u);
+    for (const auto& [config, e] : s.expected.configurations) {
+      SCOPED_TRACE(config);
+      EXPECT_TRUE(e.status == "ok" || e.status == "failed") << e.status;
+      if (e.status == "ok") {
+        EXPECT_TRUE(e.ape_max_m && e.rpe10_max_m &&
+                    (e.drift_max_cm_per_m || e.return_to_start_max_cm_per_m));
+      }
+    }
+  }
 }
 
 }  // namespace
