@@ -40,6 +40,10 @@ class EstimatorRun : public ConfigurationRun {
           record.t_ns = scan.t_ns;
           record.radar_points = static_cast<int>(scan.points.size());
           record.doppler_inliers = report.doppler.accepted;
+          // rrxio fuses one ego velocity: the points behind an accepted velocity update
+          if (report.velocity_update == estimator::UpdateStatus::kAccepted) {
+            record.doppler_inliers += static_cast<int>(report.ego_velocity.inliers.size());
+          }
           updates_.push_back(record);
         });
   }

@@ -1,0 +1,42 @@
+// Flying many scenarios at once, each in its own `radvio run` process (posix_spawn: never a fork
+// of a process that holds OSMesa or MuJoCo state), a few at a time, with a progress display.
+// Used by `radvio suite` and `radvio sweep`.
+//
+// Each child runs `EXE run SCENARIO --progress PROGRESS_FILE RUN_ARGS...`, its stdout and stderr
+// in LOG_FILE; it rewrites the progress file with "sim_s total_s wall_s" every simulated second.
+#pragma once
+
+#include <sys/types.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace rvio::sim {
+
+struct RunJob {
+  std::string scenario_file, name;     ///< name: the run folder's (the scenario's `name`)
+  std::string progress_file, log_file;
+  // filled while running
+  pid_t pid = -1;
+  bool started = false, done = false;
+  int exit_code = -1;  ///< 128 + N if killed by signal N, 127 if it could not start
+  double sim_s = 0, total_s = 0, wall_s = 0;
+};
+
+/// The running program's own path (/proc/self/exe), to spawn `radvio run` with.
+std::string selfExecutable();
+
+/// The `name:` of a scenario file, or the file's stem if it has none / cannot be read.
+std::string scenarioNameOf(const std::string& scenario_file);
+
+/// A job for `scenario_file` with its progress and log files in `log_dir` (created).
+RunJob makeRunJob(const std::string& scenario_file, const std::string& log_dir);
+
+/// Runs every job, `jobs_at_once` at a time; prints a line per finished job and a status line
+/// (a rewritten one on a terminal, one every 10 s otherwise) to `out`. Returns the wall time [s].
+double runJobs(std::vector<RunJob>& jobs, const std::string& exe,
+               const std::vector<std::string>& run_args, int jobs_at_once,
+               std::FILE* out = stdout);
+
+}  // namespace rvio::sim
