@@ -80,6 +80,7 @@ struct SceneRun {
   double final_velocity_error = 0.0;
   double path_length = 0.0;
   double mean_tracked = 0.0;
+  double max_heading_error_deg = 0.0;  ///< rotation error about the world vertical
   bool diverged = false;
 };
 
@@ -90,7 +91,7 @@ struct ImuErrors {
   double gyr_sigma = 0.0;  ///< per sample, rad/s
 };
 
-SceneRun runScene(double seconds, const ImuErrors& imu_err = {}) {
+SceneRun runScene(double seconds, const ImuErrors& imu_err = {}, double init_yaw_var = 0.0) {
   std::mt19937 rng(77);
   std::normal_distribution<double> gauss(0.0, 1.0);
   const rvio::PinholeIntrinsics k = smallCamera();
@@ -100,6 +101,7 @@ SceneRun runScene(double seconds, const ImuErrors& imu_err = {}) {
   cfg.camera = k;
   cfg.filter.camera = rvio::test::forwardCamera();
   cfg.vision.bucket_radius_px = 40.0;  // the small image holds 25 features 40 px apart
+  cfg.filter.init.yaw = init_yaw_var;
   Estimator est(cfg);
   SceneRun run;
   const rvio::TimeNs imu_dt = rvio::secondsToNs(1.0 / 200.0);
@@ -124,6 +126,8 @@ SceneRun runScene(double seconds, const ImuErrors& imu_err = {}) {
       run.max_velocity_error = std::max(run.max_velocity_error, o.t_ns > rvio::secondsToNs(2.0) ? ve : 0.0);
       run.final_velocity_error = ve;
       run.final_position_error = (o.p_IB_I - s.p_IB_I).norm();
+      const Vec3 err_I = s.q_IB * logQuat(s.q_IB.conjugate() * o.q_IB);
+      run.max_heading_error_deg = std::max(run.max_heading_error_deg, std::abs(err_I.z()) * 180 / M_PI);
       if (o.source == EstimatorOutput::Source::kImage) {
         ++images;
         tracked += o.health.features_tracked;
@@ -170,4 +174,23 @@ TEST(ImageUpdate, RenderedSceneWithNoisyBiasedImuStaysBounded) {
               "m/s, mean tracked %.1f\n",
               run.path_length, run.final_position_error, run.final_velocity_error,
               run.mean_tracked);
+}
+
+// The heading is unobservable: the first IMU sample defines it (init.yaw = 0), and vision must not
+// move it. With ROVIO's isotropic 0.1 rad² attitude prior, every tilt correction leaked heading
+// variance into tilt (body-side error, reset Jacobian) and the image updates then turned the
+// heading: forest1 jumped 27° in 0.5 s. The same prior on this scene must not be the default.
+TEST(ImageUpdate, VisionDoesNotTurnTheUnobservableHeading) {
+  ImuErrors e;
+  e.acc_bias = Vec3(0.05, -0.03, 0.04);
+  e.gyr_bias = Vec3(0.0003, -0.0002, 0.0004);
+  e.acc_sigma = 0.02;
+  e.gyr_sigma = 0.002;
+  const SceneRun gauge = runScene(6.0, e, 0.0);
+  const SceneRun isotropic = runScene(6.0, e, 0.1);
+  std::printf("heading error: gauge-fixed %.3f deg, isotropic prior %.3f deg\n",
+              gauge.max_heading_error_deg, isotropic.max_heading_error_deg);
+  EXPECT_LT(gauge.max_heading_error_deg, 0.5);
+  EXPECT_GT(isotropic.max_heading_error_deg, 1.0);  // the failure mode is real on this scene
+  EXPECT_EQ(EstimatorConfig().filter.init.yaw, 0.0);
 }

@@ -49,6 +49,7 @@ void readInitialCovariance(MapReader r, InitialCovariance& c) {
                             {"radar_pos", &c.radar_pos}, {"radar_att", &c.radar_att}}) {
     r.optional(key, *value, positive());
   }
+  r.optional("yaw", c.yaw, nonNegative());
   r.finish();
 }
 

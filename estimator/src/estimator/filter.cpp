@@ -14,6 +14,12 @@ Filter::Filter(const FilterConfig& config)
   state_.radar = config.radar;
 }
 
+Mat3 initialAttitudeCovariance(const Quat& q_IB, const InitialCovariance& c) {
+  const Vec3 up_B = q_IB.conjugate() * Vec3::UnitZ();  // the heading axis in the error's frame
+  const Mat3 heading = up_B * up_B.transpose();
+  return c.att * (Mat3::Identity() - heading) + c.yaw * heading;
+}
+
 void Filter::initialize(TimeNs t_ns, const Vec3& acc_B) {
   state_ = FilterState(state_.layout);
   state_.camera = config_.camera;
@@ -24,7 +30,7 @@ void Filter::initialize(TimeNs t_ns, const Vec3& acc_B) {
   auto setDiag = [&](int at, double var) { state_.P.diagonal().segment<3>(at).setConstant(var); };
   setDiag(L::kPos, c.pos);
   setDiag(L::kVel, c.vel);
-  setDiag(L::kAtt, c.att);
+  state_.P.block<3, 3>(L::kAtt, L::kAtt) = initialAttitudeCovariance(state_.nav.q_IB, c);
   setDiag(L::kAccBias, c.acc_bias);
   setDiag(L::kGyrBias, c.gyr_bias);
   if (config_.estimate_camera_extrinsics) {

@@ -8,7 +8,7 @@
 //                   q_BC_xyzw: [qx, qy, qz, qw], p_BC_B: [x, y, z]}
 //   process_noise: {preset: vn100|rovio, pos, vel, att, acc_bias, gyr_bias, cam_pos, cam_att,
 //                   radar_pos, radar_att, bearing, inv_distance}   # PSDs, unit²/s
-//   initial_covariance: {pos, vel, att, acc_bias, gyr_bias, cam_pos, cam_att, radar_pos, radar_att}
+//   initial_covariance: {pos, vel, att, yaw, acc_bias, gyr_bias, cam_pos, cam_att, radar_pos, radar_att}
 //   vision:        {enabled, pyramid_levels, patch_size, min_level, max_level, ...}  (VisionConfig)
 //   health:        {max_speed_mps, max_position_m, max_covariance}
 //   imu_only_step_s: 0.1, max_measurement_latency_s: 0.5

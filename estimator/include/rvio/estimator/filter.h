@@ -17,7 +17,13 @@ namespace rvio::estimator {
 struct InitialCovariance {
   double pos = 1e-4;       ///< m²
   double vel = 1.0;        ///< (m/s)²
-  double att = 0.1;        ///< rad² (roll/pitch from gravity, yaw unobservable)
+  double att = 0.1;        ///< rad², roll/pitch (tilt) from gravity
+  /// rad², heading. 0: the first IMU sample DEFINES the world's yaw (gauge), so it is known. A
+  /// large heading variance (ROVIO's isotropic 0.1) is not harmless with a body-side attitude
+  /// error: every tilt correction δθ* rotates the heading direction of the error state by ½δθ*
+  /// (reset Jacobian), which leaks heading variance into tilt; the tilt-heading correlation then
+  /// lets vision "correct" the unobservable heading (forest1: a 27° heading jump in 0.5 s).
+  double yaw = 0.0;
   double acc_bias = 1e-3;  ///< (m/s²)²
   double gyr_bias = 5e-7;  ///< (rad/s)²
   double cam_pos = 1e-4;   ///< m², only if camera extrinsics are estimated
@@ -36,11 +42,16 @@ struct FilterConfig {
   InitialCovariance init;
 };
 
+/// The initial attitude error covariance (body-side δθ) at q_IB: c.att on the tilt directions,
+/// c.yaw about the world vertical.
+Mat3 initialAttitudeCovariance(const Quat& q_IB, const InitialCovariance& c);
+
 class Filter {
  public:
   explicit Filter(const FilterConfig& config);
 
   /// Gravity alignment: q_IB is the least rotation taking f/|f| to +z (yaw 0), p = 0, v = 0.
+  /// Attitude covariance: init.att on the tilt, init.yaw about the world vertical (R_IBᵀ e_z).
   void initialize(TimeNs t_ns, const Vec3& acc_B);
   bool initialized() const { return initialized_; }
 
