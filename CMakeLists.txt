@@ -27,6 +27,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # fast PNG inflate on replay
 find_package(Threads REQUIRED)
 
 add_subdirectory(estimator)

@@ -180,6 +180,55 @@ TEST(Dataset, BadImages) {
   }, "cam0/data.csv:2: filename");
 }
 
+// Replay decodes the common PNGs itself (libdeflate); the pixels must be OpenCV's, bit for bit, for
+// every filter and compression an encoder may choose: noise (adaptive filters pick each type) plus
+// a gradient and flat areas.
+TEST(Dataset, ImagesDecodeExactlyAsOpenCvReadsThem) {
+  const std::string dir = freshDir("png_settings");
+  writeSmallDataset(dir);
+  cv::RNG rng(5);
+  const std::vector<std::vector<int>> settings = {
+      {},
+      {cv::IMWRITE_PNG_COMPRESSION, 0},
+      {cv::IMWRITE_PNG_COMPRESSION, 9},
+      {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_FILTERED},
+      {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_HUFFMAN_ONLY},
+      {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_FIXED}};
+  for (size_t k = 0; k < settings.size(); ++k) {
+    std::vector<cv::Mat> written;
+    for (const char* name : {"0.png", "50000000.png", "100000000.png"}) {
+      cv::Mat m(12, 16, CV_8UC1);
+      rng.fill(m, cv::RNG::UNIFORM, 0, 256);
+      for (int y = 0; y < 12; ++y) {
+        for (int x = 0; x < 16; ++x) {
+          if (y < 4) m.at<uint8_t>(y, x) = static_cast<uint8_t>(16 * x + y);  // gradient
+          if (x > 12) m.at<uint8_t>(y, x) = 200;                              // flat
+        }
+      }
+      ASSERT_TRUE(cv::imwrite(dir + "/cam0/data/" + name, m, settings[k]));
+      written.push_back(cv::imread(dir + "/cam0/data/" + name, cv::IMREAD_UNCHANGED));
+    }
+    const DatasetReader reader(dir);
+    Collector got;
+    reader.play(got);
+    ASSERT_EQ(got.images.size(), 3u);
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_EQ(got.images[i].gray.type(), CV_8UC1);
+      EXPECT_EQ(cv::norm(got.images[i].gray, written[i], cv::NORM_INF), 0.0)
+          << "setting " << k << ", image " << i;
+    }
+  }
+}
+
+TEST(Dataset, CorruptImageDataIsAnError) {
+  expectError("bad_crc", [](const std::string& d) {
+    const std::string f = d + "/cam0/data/50000000.png";
+    std::fstream io(f, std::ios::in | std::ios::out | std::ios::binary);
+    io.seekp(45);  // inside the first IDAT chunk (after signature 8 + IHDR 25 + IDAT header 8)
+    io.put('\x5a');
+  }, "cam0/data.csv:3: image .*50000000.png cannot be decoded: corrupt chunk");
+}
+
 TEST(Dataset, MissingCalibrationKeys) {
   expectError("no_intrinsics", [](const std::string& d) {
     const std::string f = d + "/cam0/camchain.yaml";

@@ -87,6 +87,54 @@ TEST(MessageStream, AThrowingSinkFailsAloneWithItsReason) {
   EXPECT_THROW(fan.stats("nobody"), std::out_of_range);
 }
 
+// A stream far longer than the workers' queue (256 messages), with one slow sink, so the producer
+// waits for the slowest worker; every sink must still see exactly the stream, in order, whatever
+// the number of threads.
+TEST(MessageStream, WorkerThreadsDeliverTheSameStreamToEverySink) {
+  std::vector<std::string> reference;
+  for (int threads : {0, 1, 2, 3, 8}) {
+    MessageFanOut fan(threads);
+    EXPECT_EQ(fan.workerThreads(), threads);
+    Recorder sinks[3];
+    sinks[2].throw_at_image = 116;  // at the image of t = 100 (115 messages before, imu 100): alone
+    for (int i = 0; i < 3; ++i) fan.add("s" + std::to_string(i), &sinks[i]);
+    for (TimeNs t = 0; t < 1000; ++t) {
+      fan.onImu(imu(t));
+      if (t % 10 == 0) fan.onImage(image(t));
+      if (t % 20 == 5) fan.onRadar(scan(t, 0));
+    }
+    if (threads > 0) {
+      EXPECT_TRUE(fan.running());
+      EXPECT_THROW(fan.stats(), std::logic_error);
+    }
+    fan.finish();
+    EXPECT_FALSE(fan.running());
+    EXPECT_THROW(fan.onImu(imu(2000)), std::logic_error);  // nothing after finish()
+    if (reference.empty()) reference = sinks[0].seen;
+    EXPECT_EQ(reference.size(), 1000u + 100u + 50u);
+    EXPECT_EQ(sinks[0].seen, reference) << threads << " threads";
+    EXPECT_EQ(sinks[1].seen, reference) << threads << " threads";
+    EXPECT_EQ(sinks[2].seen.size(), 116u);
+    EXPECT_TRUE(fan.stats("s2").failed);
+    EXPECT_EQ(fan.stats("s2").failure, "boom");
+    EXPECT_EQ(fan.stats("s1").images, 100u);
+    EXPECT_EQ(fan.stats("s1").radar_scans, 50u);
+    EXPECT_EQ(fan.messages(), 1150u);
+  }
+}
+
+TEST(MessageStream, WorkersStopWhenTheFanOutIsDestroyedMidStream) {
+  Recorder sink;
+  {
+    MessageFanOut fan(2);
+    fan.add("a", &sink);
+    for (TimeNs t = 0; t < 600; ++t) fan.onImu(imu(t));
+    EXPECT_THROW(fan.add("late", &sink), std::logic_error);
+  }  // the destructor drains the queue and joins (e.g. a replay stopped by a bad image)
+  EXPECT_EQ(sink.seen.size(), 600u);
+  EXPECT_THROW(MessageFanOut(-1), std::invalid_argument);
+}
+
 TEST(MessageStream, ThreadCpuTimeAdvancesWithWork) {
   const int64_t t0 = threadCpuNs();
   volatile double x = 0;

@@ -22,16 +22,23 @@ int runReplay(const std::vector<std::string>& args) {
       .option("out", "DIR", "folder for the run folder", "runs")
       .option("configs", "LIST", "comma-separated configurations", "rio,vio,radvio,rrxio")
       .option("name", "NAME", "run folder name (default: the dataset's name)")
+      .option("jobs", "N",
+              "estimator threads: configurations spread over N threads while the main thread\n"
+              "reads and decodes the dataset; 0 = all on the main thread (as radvio run).\n"
+              "Same estimates for every N (default: one thread per configuration)")
       .flag("no-figures", "skip the matplotlib figures");
   addEstimatorOptions(p);
   try {
     if (!p.parse(args)) return 0;
     const auto configs = parseConfigurationList(p.get("configs"));
     const sim::EstimatorSettings settings = estimatorSettings(p);
+    const int jobs = p.has("jobs") ? static_cast<int>(p.getInt("jobs", 0, 64))
+                                   : static_cast<int>(configs.size());
     const auto t0 = std::chrono::steady_clock::now();
     const sim::DatasetReader dataset(p.positionals()[0]);
-    sim::RunPipeline pipeline(configs, dataset.calibration(), settings);
+    sim::RunPipeline pipeline(configs, dataset.calibration(), settings, jobs);
     dataset.play(pipeline);
+    pipeline.finish();
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     eval::RunOutput run;

@@ -9,7 +9,8 @@ namespace rvio::sim {
 
 RunPipeline::RunPipeline(const std::vector<std::string>& configurations,
                          const DatasetCalibration& calibration,
-                         const EstimatorSettings& settings) {
+                         const EstimatorSettings& settings, int worker_threads)
+    : fan_(worker_threads) {
   for (const std::string& name : configurations) {
     for (const Entry& e : entries_) {
       if (e.name == name) throw std::invalid_argument("configuration '" + name + "' given twice");
@@ -47,6 +48,7 @@ std::string RunPipeline::failureOf(const std::string& configuration) const {
 }
 
 std::vector<eval::ConfigurationOutput> RunPipeline::outputs() const {
+  if (fan_.running()) throw std::logic_error("RunPipeline::outputs() before finish()");
   std::vector<eval::ConfigurationOutput> out;
   for (const Entry& e : entries_) {
     eval::ConfigurationOutput o;

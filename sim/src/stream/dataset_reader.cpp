@@ -1,7 +1,7 @@
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 
 #include "dataset_csv.h"
+#include "gray_png_decoder.h"
 
 namespace rvio::sim {
 
@@ -188,6 +188,7 @@ size_t DatasetReader::radarScans() const { return data_->radar.size(); }
 void DatasetReader::play(MessageSink& sink) const {
   const Data& d = *data_;
   size_t i = 0, c = 0, r = 0;
+  dataset::GrayPngDecoder png;
   constexpr TimeNs kEnd = INT64_MAX;
   while (i < d.imu.size() || c < d.images.size() || r < d.radar.size()) {
     const TimeNs ti = i < d.imu.size() ? arrivalNs(d.imu[i]) : kEnd;
@@ -200,8 +201,10 @@ void DatasetReader::play(MessageSink& sink) const {
       const ImageEntry& e = d.images[c++];
       Image image;
       image.t_ns = e.t_ns;
-      image.gray = cv::imread(e.path, cv::IMREAD_UNCHANGED);
-      if (image.gray.empty() || image.gray.type() != CV_8UC1) {
+      std::string why;
+      image.gray = png.read(e.path, why);
+      if (image.gray.empty()) fail(kCamCsv, e.line, "image " + e.path + " " + why);
+      if (image.gray.type() != CV_8UC1) {
         fail(kCamCsv, e.line, "image " + e.path + " cannot be decoded as 8-bit grayscale PNG");
       }
       const PinholeIntrinsics& k = *d.calibration.camera;

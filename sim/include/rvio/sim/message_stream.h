@@ -52,29 +52,54 @@ struct SinkStats {
 /// Feeds every message to every sink, in the order the sinks were added. Checks that the stream is
 /// in arrival order (std::logic_error otherwise: a harness bug, not a result). A sink that throws
 /// is marked failed with the reason and gets no more messages; the others go on.
+///
+/// Threads. With worker_threads == 0 every sink runs on the caller's thread. With N > 0 the sinks
+/// are spread over N worker threads (sink i on worker i % N) and the caller only enqueues the
+/// message (a bounded queue; images are shared, not copied), so it can read and decode the next
+/// messages meanwhile. Each sink still gets every message in stream order on one thread, so
+/// independent sinks (the estimator configurations) produce the same bits as without threads.
+/// Call finish() before reading stats() or the sinks' results.
 class MessageFanOut : public MessageSink {
  public:
-  /// `sink` must outlive the fan-out.
+  explicit MessageFanOut(int worker_threads = 0);
+  ~MessageFanOut() override;
+  MessageFanOut(const MessageFanOut&) = delete;
+  MessageFanOut& operator=(const MessageFanOut&) = delete;
+
+  /// `sink` must outlive the fan-out. Sinks are added before the first message.
   void add(const std::string& name, MessageSink* sink);
+  /// Waits until every sink has taken every message and stops the workers (no-op without them).
+  /// No message may follow.
+  void finish();
+  int workerThreads() const { return worker_threads_; }
+  bool running() const { return workers_ != nullptr; }
 
   void onImu(const ImuSample& sample) override;
   void onImage(const Image& image) override;
   void onRadar(const RadarScan& scan) override;
 
-  const std::vector<SinkStats>& stats() const { return stats_; }
+  /// Throw std::logic_error while worker threads run (call finish() first).
+  const std::vector<SinkStats>& stats() const;
   const SinkStats& stats(const std::string& name) const;
   uint64_t messages() const { return messages_; }
 
  private:
+  struct Workers;
   void checkOrder(TimeNs arrival_ns, MessageKind kind);
-  template <typename Call>
-  void deliver(Call call, uint64_t SinkStats::*count, int64_t SinkStats::*cpu);
+  template <typename M>
+  void deliver(size_t sink, const M& message);
+  template <typename M>
+  void dispatch(const M& message);
+  void startWorkers();
 
+  int worker_threads_ = 0;
   std::vector<MessageSink*> sinks_;
   std::vector<SinkStats> stats_;
   TimeNs last_arrival_ns_ = INT64_MIN;
   MessageKind last_kind_ = MessageKind::kImu;
   uint64_t messages_ = 0;
+  bool finished_ = false;
+  std::unique_ptr<Workers> workers_;  // while worker threads run
 };
 
 }  // namespace rvio::sim

@@ -17,9 +17,12 @@ class RunPipeline : public MessageSink {
  public:
   /// Builds every configuration from `calibration`; one that cannot be built is recorded as failed
   /// with the reason. Throws std::invalid_argument for an unknown configuration name.
+  /// `worker_threads` > 0 runs the configurations on that many threads (MessageFanOut): the same
+  /// estimates, and the caller's thread is free to read and decode the stream; call finish()
+  /// after the last message.
   RunPipeline(const std::vector<std::string>& configurations,
               const DatasetCalibration& calibration,
-              const EstimatorSettings& settings = {});
+              const EstimatorSettings& settings = {}, int worker_threads = 0);
   ~RunPipeline() override;
 
   /// A consumer that is not a configuration (e.g. a DatasetWriter): fed after them, not scored.
@@ -29,11 +32,15 @@ class RunPipeline : public MessageSink {
   void onImage(const Image& image) override { fan_.onImage(image); }
   void onRadar(const RadarScan& scan) override { fan_.onRadar(scan); }
 
+  /// Waits for the worker threads to take every message (no-op without them).
+  void finish() { fan_.finish(); }
+
   const MessageFanOut& fanOut() const { return fan_; }
   /// Thrown-in failure reasons of the configurations ("" for those still running).
   std::string failureOf(const std::string& configuration) const;
 
-  /// The configurations' outputs, with per-image / per-scan CPU cost from the fan-out.
+  /// The configurations' outputs, with per-image / per-scan CPU cost from the fan-out (after
+  /// finish(); std::logic_error while worker threads run).
   std::vector<eval::ConfigurationOutput> outputs() const;
 
  private:

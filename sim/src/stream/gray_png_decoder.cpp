@@ -1,0 +1,160 @@
+#include "gray_png_decoder.h"
+
+#include <libdeflate.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+namespace rvio::sim::dataset {
+namespace {
+
+constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+
+uint32_t be32(const uint8_t* p) {
+  return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | uint32_t{p[3]};
+}
+
+uint8_t paeth(int a, int b, int c) {
+  const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  return static_cast<uint8_t>(pa <= pb && pa <= pc ? a : (pb <= pc ? b : c));
+}
+
+/// Reverses the filter of one row (PNG spec §9.2, one byte per pixel). `up` is null on the first
+/// row (the row above counts as zeros). Returns false for an unknown filter type.
+bool unfilterRow(uint8_t type, const uint8_t* in, const uint8_t* up, uint8_t* out, int width) {
+  switch (type) {
+    case 0:
+      std::memcpy(out, in, width);
+      return true;
+    case 1: {
+      uint8_t left = 0;
+      for (int x = 0; x < width; ++x) out[x] = left = static_cast<uint8_t>(in[x] + left);
+      return true;
+    }
+    case 2:
+      if (!up) {
+        std::memcpy(out, in, width);
+      } else {
+        for (int x = 0; x < width; ++x) out[x] = static_cast<uint8_t>(in[x] + up[x]);
+      }
+      return true;
+    case 3:
+      for (int x = 0; x < width; ++x) {
+        const int left = x ? out[x - 1] : 0, above = up ? up[x] : 0;
+        out[x] = static_cast<uint8_t>(in[x] + ((left + above) >> 1));
+      }
+      return true;
+    case 4:
+      for (int x = 0; x < width; ++x) {
+        const int left = x ? out[x - 1] : 0, above = up ? up[x] : 0;
+        const int corner = x && up ? up[x - 1] : 0;
+        out[x] = static_cast<uint8_t>(in[x] + paeth(left, above, corner));
+      }
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+GrayPngDecoder::GrayPngDecoder() : inflater_(libdeflate_alloc_decompressor()) {
+  if (!inflater_) throw std::bad_alloc();
+}
+
+GrayPngDecoder::~GrayPngDecoder() { libdeflate_free_decompressor(inflater_); }
+
+cv::Mat GrayPngDecoder::read(const std::string& path, std::string& why) {
+  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) {
+    why = "cannot be opened";
+    return {};
+  }
+  file_.clear();
+  uint8_t block[1 << 16];
+  for (size_t n; (n = std::fread(block, 1, sizeof block, f.get())) > 0;) {
+    file_.insert(file_.end(), block, block + n);
+  }
+  if (std::ferror(f.get())) {
+    why = "cannot be read";
+    return {};
+  }
+  return decode(file_.data(), file_.size(), why);
+}
+
+cv::Mat GrayPngDecoder::decode(const uint8_t* png, size_t size, std::string& why) {
+  if (size < 8 || std::memcmp(png, kSignature, 8) != 0) {
+    why = "is not a PNG file";
+    return {};
+  }
+  int width = 0, height = 0;
+  bool header = false, end = false;
+  idat_.clear();
+  for (size_t at = 8; !end;) {
+    if (size - at < 12) {
+      why = "cannot be decoded: truncated (chunk header at byte " + std::to_string(at) + ")";
+      return {};
+    }
+    const uint32_t length = be32(png + at);
+    const uint8_t* type = png + at + 4;
+    const uint8_t* data = png + at + 8;
+    if (length > size - at - 12) {
+      why = "cannot be decoded: truncated (chunk at byte " + std::to_string(at) + ")";
+      return {};
+    }
+    if (libdeflate_crc32(0, type, length + 4) != be32(data + length)) {
+      why = "cannot be decoded: corrupt chunk (CRC mismatch at byte " + std::to_string(at) + ")";
+      return {};
+    }
+    if (!header) {
+      if (std::memcmp(type, "IHDR", 4) != 0 || length != 13) {
+        why = "cannot be decoded: no IHDR chunk first";
+        return {};
+      }
+      // bit depth 8, colour type 0 (gray), compression 0, filter 0, interlace 0; else OpenCV
+      if (data[8] != 8 || data[9] != 0 || data[10] != 0 || data[11] != 0 || data[12] != 0) {
+        const cv::Mat image = cv::imdecode(cv::Mat(1, static_cast<int>(size), CV_8UC1,
+                                                   const_cast<uint8_t*>(png)),
+                                           cv::IMREAD_UNCHANGED);
+        if (image.empty()) why = "cannot be decoded";
+        return image;
+      }
+      width = static_cast<int>(be32(data));
+      height = static_cast<int>(be32(data + 4));
+      if (width <= 0 || height <= 0 || width > (1 << 15) || height > (1 << 15)) {
+        why = "has an unsupported size " + std::to_string(width) + "x" + std::to_string(height);
+        return {};
+      }
+      header = true;
+    } else if (std::memcmp(type, "IDAT", 4) == 0) {
+      idat_.insert(idat_.end(), data, data + length);
+    } else if (std::memcmp(type, "IEND", 4) == 0) {
+      end = true;
+    }
+    at += 12 + size_t{length};
+  }
+  const size_t stride = static_cast<size_t>(width) + 1;  // filter type byte + pixels
+  raw_.resize(stride * static_cast<size_t>(height));
+  if (libdeflate_zlib_decompress(inflater_, idat_.data(), idat_.size(), raw_.data(), raw_.size(),
+                                 nullptr) != LIBDEFLATE_SUCCESS) {
+    why = "cannot be decoded: image data corrupt or of the wrong length";
+    return {};
+  }
+  cv::Mat image(height, width, CV_8UC1);
+  for (int y = 0; y < height; ++y) {
+    const uint8_t* row = raw_.data() + stride * y;
+    if (!unfilterRow(row[0], row + 1, y ? image.ptr<uint8_t>(y - 1) : nullptr,
+                     image.ptr<uint8_t>(y), width)) {
+      why = "cannot be decoded: unknown filter type " + std::to_string(row[0]) + " in row " +
+            std::to_string(y);
+      return {};
+    }
+  }
+  return image;
+}
+
+}  // namespace rvio::sim::dataset
