@@ -115,6 +115,12 @@ TEST(Dataset, MissingFolderAndFiles) {
               "cam0/camchain.yaml: missing");
   expectError("no_png", [](const std::string& d) { fs::remove(d + "/cam0/data/50000000.png"); },
               "cam0/data.csv:3: image .*50000000.png is missing");
+  expectError("no_cam_csv", [](const std::string& d) { fs::remove(d + "/cam0/data.csv"); },
+              "cam0/data.csv: missing");
+  expectError("no_radar_yaml", [](const std::string& d) { fs::remove(d + "/radar0/radar.yaml"); },
+              "radar0/radar.yaml: missing");
+  expectError("no_imu_yaml", [](const std::string& d) { fs::remove(d + "/imu0/imu.yaml"); },
+              "imu0/imu.yaml: missing");
 }
 
 TEST(Dataset, UnsortedAndDuplicateStamps) {
@@ -134,6 +140,16 @@ TEST(Dataset, UnsortedAndDuplicateStamps) {
   expectError("cam_dup", [](const std::string& d) {
     replaceLine(d + "/cam0/data.csv", 3, "0,50000000.png");
   }, "cam0/data.csv:3: duplicate");
+  expectError("cam_unsorted", [](const std::string& d) {
+    const std::string f = d + "/cam0/data.csv";
+    const std::string a = lineOf(f, 3), b = lineOf(f, 4);
+    replaceLine(f, 3, b);
+    replaceLine(f, 4, a);
+  }, "cam0/data.csv:4: .*earlier .*sorted");
+  expectError("truth_dup", [](const std::string& d) {
+    const std::string f = d + "/state_groundtruth_estimate0/data.csv";
+    replaceLine(f, 5, lineOf(f, 4));
+  }, "state_groundtruth_estimate0/data.csv:5: duplicate timestamp");
 }
 
 TEST(Dataset, MalformedRows) {

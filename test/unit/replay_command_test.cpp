@@ -63,6 +63,19 @@ TEST(ReplayCommand, BadDatasetsAreClearErrors) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("imu0/data.csv:103: expected 7 comma-separated fields"), std::string::npos)
       << r.output;
+  // an image that only fails when decoded, half way through the replay: also with the
+  // configurations on worker threads (the default) it is a clear error and exit 1, no hang
+  const std::string undecodable = kTmp + "/undecodable";
+  fs::remove_all(undecodable);
+  test_support::writeRestingDataset(undecodable, 0.5);
+  fs::resize_file(undecodable + "/cam0/data/250000000.png", 40);  // IHDR intact, data cut
+  for (const char* jobs : {"0", "3"}) {
+    r = radvio({"replay", undecodable, "--configs", "imu,rio,vio", "--jobs", jobs, "--no-figures",
+                "--out", kTmp + "/undecodable_out"});
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("cam0/data.csv:7: image "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("250000000.png cannot be decoded"), std::string::npos) << r.output;
+  }
   r = radvio({"replay", kTmp + "/nothing_here", "--no-figures"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("no such dataset folder"), std::string::npos) << r.output;

@@ -100,6 +100,7 @@ uint64_t folderBytes(const std::string& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress lines as they come
   std::string scenario_path = RVIO_SOURCE_DIR "/scenarios/forest1.yaml";
   std::string configs_arg = "rio,vio,radvio,rrxio", dataset_dir;
   int repeats = 3, live_repeats = 1, jobs = -1;
