@@ -1,11 +1,12 @@
 // The scenario's `estimator:` section: the perturbed radar rotation prior (the paper's 80° about
 // the radar y axis), how it is read, written back and validated, and that every radar
 // configuration starts from it while the truth stays unperturbed.
+#include "rvio/sim/estimator_settings.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
-#include "rvio/sim/estimator_settings.h"
 #include "rvio/sim/scenario.h"
 #include "support/files.h"
 
@@ -60,11 +61,12 @@ TEST(EstimatorSettings, PerturbsTheRotationAboutTheRadarYAxis) {
 TEST(EstimatorSettings, BadCommandLineValuesExitWith2) {
   const std::string quiet = " > /dev/null 2>&1";
   for (const std::string value : {"0,80", "0,80,0,1", "a,b,c", "0,200,0"}) {
-    EXPECT_EQ(test_support::runRadvio("replay no/such/dataset --radar-prior-error-deg " + value +
-                                      quiet),
-              2)
+    EXPECT_EQ(
+        test_support::runRadvio("replay no/such/dataset --radar-prior-error-deg " + value + quiet),
+        2)
         << value;
-    EXPECT_EQ(test_support::runRadvio("run " RVIO_SOURCE_DIR "/scenarios/default.yaml --radar-prior-error-deg " +
+    EXPECT_EQ(test_support::runRadvio("run " RVIO_SOURCE_DIR
+                                      "/scenarios/default.yaml --radar-prior-error-deg " +
                                       value + quiet),
               2)
         << value;

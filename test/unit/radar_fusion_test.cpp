@@ -53,6 +53,7 @@ TEST(RadarFusionConfig, ReadsYamlInDegreesAndRejectsUnknownKeys) {
   config::Diagnostics diag("radar.yaml");
   const YAML::Node root = config::parseYamlString(
       "mode: ego_velocity\ndoppler:\n  azimuth_max_deg: 45\n  noise_variance: 0.02\n"
+      "  gate_recovery: false\n  max_unambiguous_speed_mps: 8.5\n"
       "voxel_map:\n  leaf_m: 0.5\n",
       diag);
   RadarFusionConfig c;
@@ -63,6 +64,8 @@ TEST(RadarFusionConfig, ReadsYamlInDegreesAndRejectsUnknownKeys) {
   EXPECT_EQ(c.mode, RadarMode::kEgoVelocity);
   EXPECT_NEAR(c.doppler.filter.azimuth_max_rad, M_PI / 4, 1e-12);
   EXPECT_DOUBLE_EQ(c.doppler.noise_variance, 0.02);
+  EXPECT_FALSE(c.doppler.gate_recovery);
+  EXPECT_DOUBLE_EQ(c.doppler.max_unambiguous_speed_mps, 8.5);
   EXPECT_DOUBLE_EQ(c.voxel_map.leaf_m, 0.5);
 
   config::Diagnostics bad("radar.yaml");
@@ -162,13 +165,18 @@ TEST(RadarFusion, RadvioInsertsInliersInTheWorldAndInitialisesDepth) {
   EXPECT_NEAR(*d[0], 4.9, 0.25);
 }
 
-TEST(RadarFusion, LockoutRecoveryFusesAConsistentScanTheGateWouldReject) {
-  // the state's radar rotation is 30° off with a confident covariance: every point is gated
-  FilterState truth = movingState(true);
+// `truth` with its radar rotation 30° off and a confident covariance: the gate rejects every point.
+FilterState rotatedConfidentState(const FilterState& truth) {
   FilterState x = truth;
   x.radar.q_BS = truth.radar.q_BS * expQuat(Vec3(0.0, 30.0 * M_PI / 180.0, 0.0));
   x.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel) = Mat3::Identity() * 1e-3;
   x.P.block<3, 3>(x.layout.radarAtt(), x.layout.radarAtt()) = Mat3::Identity() * 1e-4;
+  return x;
+}
+
+TEST(RadarFusion, LockoutRecoveryFusesAConsistentScanTheGateWouldReject) {
+  const FilterState truth = movingState(true);
+  FilterState x = rotatedConfidentState(truth);
   const RadarScan scan = denseScan(truth, 30);
 
   RadarFusionConfig plain = RadarFusionConfig::preset("radvio");
@@ -202,6 +210,77 @@ TEST(RadarFusion, LockoutRecoveryFusesAConsistentScanTheGateWouldReject) {
   x2.P = x.P;
   const RadarScanReport rg = fusion.update(x2, garbage, Vec3::Zero());
   EXPECT_FALSE(rg.doppler.gate_recovered);
+}
+
+// The field at 11.2 m/s: a sparse scan of ground points in a narrow cone ahead, every radial speed
+// beyond the ±3.995 m/s Doppler limit and wrapped by 2 v_max. The state is confident (vision), so
+// the χ² gate rejects every point; the lock-out recovery must not fuse them either, although the
+// wrapped speeds fit one (wrong) ego-velocity well. Without the aliasing guard (v_max unknown) it
+// did, and the state's velocity jumped by metres per second (field1 / field2 blew up at 17.5 s /
+// 5.7 s that way).
+TEST(RadarFusion, AliasedScanAtElevenMetresPerSecondIsGatedAndNotRecovered) {
+  FilterState x = movingState(true);
+  x.nav.v_B = Vec3(11.2, 0.05, -0.2);
+  x.radar.p_BS_B = Vec3(0.1, 0.0, -0.03);
+  x.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel) = Mat3::Identity() * 0.05 * 0.05;
+  const double v_max = 3.995;
+  RadarScan scan;
+  scan.t_ns = 17'500'000'000;
+  for (int i = 0; i < 8; ++i) {
+    const double az = (-10.0 + 20.0 * i / 7.0) * M_PI / 180.0;
+    const double el = (-12.0 - 2.5 * (i % 4)) * M_PI / 180.0;
+    const double range = 8.0 + i;
+    RadarPoint p = consistentPoint(
+        x, range * Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)));
+    ASSERT_GT(std::abs(p.v_r), v_max);
+    p.v_r = std::fmod(p.v_r + v_max, 2.0 * v_max);  // SPEC §3's wrap into [−v_max, v_max)
+    if (p.v_r < 0.0) p.v_r += 2.0 * v_max;
+    p.v_r -= v_max;
+    scan.points.push_back(p);
+  }
+  RadarFusionConfig config = RadarFusionConfig::preset("radvio");
+  config.doppler.noise_variance = 0.02;  // the harness's
+  config.doppler.max_unambiguous_speed_mps = v_max;
+  // the wrapped scan agrees with itself: a well-conditioned ego-velocity, most points inliers
+  const EgoVelocityEstimate ego = estimateEgoVelocity(scan, config.doppler.recovery_ego_velocity);
+  ASSERT_EQ(ego.status, EgoVelocityStatus::kOk);
+  EXPECT_GT(ego.inliers.size(), scan.points.size() / 2);
+  EXPECT_GT((ego.v_R - x.nav.v_B).norm(), 5.0);  // and it is wrong
+
+  FilterState guarded = x;
+  const RadarScanReport rep = RadarFusion(config, x.radar).update(guarded, scan, Vec3::Zero());
+  EXPECT_FALSE(rep.doppler.gate_recovered);
+  EXPECT_EQ(rep.doppler.accepted, 0);
+  EXPECT_EQ(rep.doppler.gated, 8);
+  EXPECT_EQ(guarded.nav.v_B, x.nav.v_B);
+
+  config.doppler.max_unambiguous_speed_mps = 0.0;  // the recovery as it was: no guard
+  FilterState unguarded = x;
+  const RadarScanReport bad = RadarFusion(config, x.radar).update(unguarded, scan, Vec3::Zero());
+  EXPECT_TRUE(bad.doppler.gate_recovered);
+  EXPECT_GT(bad.doppler.accepted, 4);
+  EXPECT_GT((unguarded.nav.v_B - x.nav.v_B).norm(), 1.0);
+}
+
+// Below the Doppler limit nothing can be aliased and the recovery still rescues a wrong radar
+// rotation; at a confident speed above it the plain gate decides, even for a clean scan.
+TEST(RadarFusion, LockoutRecoveryRunsOnlyBelowTheDopplerLimit) {
+  const FilterState truth = movingState(true);
+  const FilterState x = rotatedConfidentState(truth);
+  RadarFusionConfig config = RadarFusionConfig::preset("radvio");
+  ASSERT_DOUBLE_EQ(config.doppler.max_unambiguous_speed_mps, 3.995);  // the IWR6843's
+  FilterState slow = x;                                               // |v| = 2.0 m/s
+  EXPECT_TRUE(RadarFusion(config, truth.radar)
+                  .update(slow, denseScan(truth, 30), Vec3::Zero())
+                  .doppler.gate_recovered);
+
+  FilterState fast_truth = truth;
+  fast_truth.nav.v_B *= 2.5;  // 5.1 m/s: the scan below is clean (not wrapped), yet the
+  FilterState fast = x;       // state cannot rule out wrapped points, so no recovery
+  fast.nav.v_B = fast_truth.nav.v_B;
+  EXPECT_FALSE(RadarFusion(config, truth.radar)
+                   .update(fast, denseScan(fast_truth, 30), Vec3::Zero())
+                   .doppler.gate_recovered);
 }
 
 }  // namespace

@@ -96,6 +96,8 @@ TEST(RadarInertialRun, RrxioVelocityUpdatesWorkOnTheSameStream) {
 // A faster, more agile run (up to ~4.5 m/s, 0.3 rad/s yaw) with the rotation prior of q_BR
 // turned by 80° about the radar y axis; the default covariances (σ_θ ≈ 5.7°). Needs the gate
 // lock-out recovery of doppler_update.h: without it every point is gated and it never converges.
+// The synthetic radar does not wrap its Doppler, so the recovery's aliasing guard is off (v_max
+// unknown); with a wrapping radar above its limit the guard leaves it to the plain gate.
 TEST(RadarInertialRun, RadarRotationConvergesFromEightyDegreesAboutRadarY) {
   int converged = 0, seeds = 0;
   for (uint64_t seed = 23; seed <= 30; ++seed, ++seeds) {
@@ -103,7 +105,9 @@ TEST(RadarInertialRun, RadarRotationConvergesFromEightyDegreesAboutRadarY) {
     world.speed_scale = 1.5;
     SensorExtrinsics prior = world.radar;
     prior.q_BS = world.radar.q_BS * expQuat(Vec3(0.0, 80.0 * M_PI / 180.0, 0.0));
-    const RunResult r = run(world, RadarFusionConfig::preset("rio"), prior, 90.0);
+    RadarFusionConfig rio = RadarFusionConfig::preset("rio");
+    rio.doppler.max_unambiguous_speed_mps = 0.0;
+    const RunResult r = run(world, rio, prior, 90.0);
     ASSERT_FALSE(r.rotation_error_deg.empty());
     EXPECT_GT(r.rotation_error_deg.front().second, 40.0);  // it really started far off
     std::printf("seed %2lu: radar rotation error (deg) at t = 0.5, 5, 10, 20, 30, 45, 60, 90 s:",
@@ -118,7 +122,7 @@ TEST(RadarInertialRun, RadarRotationConvergesFromEightyDegreesAboutRadarY) {
     EXPECT_LT(r.final_rotation_error_deg, 5.0) << "seed " << seed;
     converged += r.final_rotation_error_deg < 2.0;
     if (seed == 23) {
-      RadarFusionConfig plain = RadarFusionConfig::preset("rio");
+      RadarFusionConfig plain = rio;
       plain.doppler.gate_recovery = false;
       const RunResult p = run(world, plain, prior, 30.0);
       std::printf("seed 23 without the lock-out recovery: %.1f deg after 30 s\n",

@@ -71,6 +71,20 @@ Eigen::Matrix<double, 12, 12> sparseCovariance(const Eigen::MatrixXd& P, const S
   return c;
 }
 
+// The aliasing guard of the header: can the state's radar speed be beyond the Doppler limit?
+bool mayBeAliased(const FilterState& x,
+                  const DopplerModelInput& prior,
+                  const DopplerUpdateConfig& c) {
+  if (c.max_unambiguous_speed_mps <= 0.0) return false;
+  const Eigen::Vector3d v_R = radarVelocity(prior);
+  const double speed = v_R.norm();
+  if (!(speed > 0.0)) return !std::isfinite(speed);
+  const Eigen::Vector3d u_B = prior.q_BR * (v_R / speed);
+  const double sigma =
+      std::sqrt(u_B.dot(x.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel) * u_B));
+  return !(speed + std::sqrt(c.chi2_gate) * sigma <= c.max_unambiguous_speed_mps);
+}
+
 // The lock-out test of the header: which points to fuse without the gate (empty: none).
 std::vector<bool> lockoutRecovery(const FilterState& x,
                                   const RadarScan& scan,
@@ -81,6 +95,7 @@ std::vector<bool> lockoutRecovery(const FilterState& x,
   const SparseRows rows = sparseRowsOf(x.layout);
   const Eigen::Matrix<double, 12, 12> c = sparseCovariance(x.P, rows);
   const DopplerModelInput prior = modelInput(x, fixed_radar, omega_bar_B);
+  if (mayBeAliased(x, prior, config)) return {};
   int valid = 0, gated = 0;
   for (const RadarPoint& point : scan.points) {
     if (!config.filter.accepts(point)) continue;

@@ -68,6 +68,8 @@ void readRadarFusionConfig(config::MapReader& r, RadarFusionConfig& c) {
     c.doppler.filter.elevation_max_rad = el_deg * M_PI / 180.0;
   }
   d.optional("snr_min_db", c.doppler.filter.snr_min_db);
+  d.optional("gate_recovery", c.doppler.gate_recovery);
+  d.optional("max_unambiguous_speed_mps", c.doppler.max_unambiguous_speed_mps);
   d.finish();
 
   config::MapReader v = r.map("voxel_map");
@@ -128,6 +130,7 @@ RadarScanReport RadarFusion::updateScan(FilterState& x,
   counters_.points_gated += report.doppler.gated;
   counters_.points_filtered += report.doppler.filtered;
   counters_.points_failed += report.doppler.failed;
+  counters_.scans_gate_recovered += report.doppler.gate_recovered ? 1 : 0;
   if (config_.voxel_depth_init && !report.doppler.inliers.empty()) {
     report.voxels_pruned = insertInliers(x, scan, report.doppler.inliers);
   }

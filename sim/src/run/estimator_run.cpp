@@ -115,6 +115,10 @@ std::unique_ptr<ConfigurationRun> makeEstimatorRun(const std::string& name,
   // (the library default, for the real sensor) is overconfident for it; 0.02 m²/s² (σ 0.14 m/s)
   // cut forest1's rio APE from 6.5 to 1.7 m and radvio's drift from 1.11 to 0.64 cm/m.
   config.radar.doppler.noise_variance = kHarnessDopplerVariance;
+  // the recovery's aliasing guard needs the simulated radar's Doppler limit
+  if (calibration.radar) {
+    config.radar.doppler.max_unambiguous_speed_mps = calibration.radar->v_max_mps;
+  }
   auto run = std::make_unique<EstimatorRun>(name, config.estimator);
   if (config.radar.mode != estimator::radar::RadarMode::kOff) {
     run->attachRadar(config.radar, radar_prior);

@@ -12,7 +12,8 @@ std::string checkRotationPriorError(const Eigen::Vector3d& error_deg) {
 }
 
 void readEstimatorSettings(config::MapReader& r, EstimatorSettings& out) {
-  r.optional<Eigen::Vector3d>("radar_rotation_prior_error_deg", out.radar_rotation_prior_error_deg,
+  r.optional<Eigen::Vector3d>("radar_rotation_prior_error_deg",
+                              out.radar_rotation_prior_error_deg,
                               checkRotationPriorError);
   r.finish();
 }
@@ -27,8 +28,9 @@ SensorExtrinsics radarPrior(const SensorExtrinsics& T_BR, const EstimatorSetting
   const Eigen::Vector3d theta = settings.radar_rotation_prior_error_deg * (M_PI / 180.0);
   SensorExtrinsics prior = T_BR;
   if (theta.norm() > 0.0) {
-    prior.q_BS = (T_BR.q_BS * Eigen::Quaterniond(Eigen::AngleAxisd(theta.norm(), theta.normalized())))
-                     .normalized();
+    prior.q_BS =
+        (T_BR.q_BS * Eigen::Quaterniond(Eigen::AngleAxisd(theta.norm(), theta.normalized())))
+            .normalized();
   }
   return prior;
 }

@@ -22,6 +22,14 @@
 // AND the REVE ego-velocity of the scan is well conditioned with more than that share of the
 // valid points as inliers (the scan agrees with itself, so the state is what is wrong), those
 // inliers are fused without the gate. gate_recovery = false is the paper's plain gate.
+// Aliasing guard: "the scan agrees with itself" is no evidence when the scan may be aliased. Radial
+// speeds beyond the radar's Doppler limit ±v_max wrap by 2 v_max (3.995 m/s for the IWR6843), and
+// the wrapped speeds of a sparse scan in a narrow cone fit one wrong ego-velocity well (at 11 m/s
+// in the field every point is wrapped). No point's radial speed exceeds the radar's speed |v_R|,
+// so the recovery runs only when the state bounds it below the limit:
+//   |v̂_R| + √chi2_gate σ ≤ max_unambiguous_speed_mps,  σ² = uᵀ P_vv u,  u = v̂_B,R / |v̂_B,R|
+// with v̂_R = R_RB (v_B + (ω̄ − b_g) × p_BR_B) the state's radar velocity (u its direction in B).
+// Above it the plain gate decides, as in the paper.
 #pragma once
 
 #include <vector>
@@ -39,6 +47,8 @@ struct DopplerUpdateConfig {
   double stop_norm = 1e-6;
   RadarPointFilter filter;  ///< range ≥ 0.1 m, |azimuth|, |elevation| ≤ 60°, no SNR limit
   bool gate_recovery = true;
+  /// The radar's Doppler limit v_max (IWR6843: 3.995 m/s); ≤ 0: unknown, no aliasing guard.
+  double max_unambiguous_speed_mps = 3.995;
   double recovery_gated_share = 0.5;
   int recovery_min_points = 6;
   EgoVelocityConfig recovery_ego_velocity;

@@ -67,6 +67,7 @@ struct RadarCounters {
   long points_gated = 0;
   long points_filtered = 0;
   long points_failed = 0;
+  long scans_gate_recovered = 0;   ///< scans the lock-out recovery fused ungated
   long ego_velocity_rejected = 0;  ///< scans whose ego-velocity was not usable
   long velocity_updates_accepted = 0;
   long velocity_updates_rejected = 0;  ///< gated or failed
