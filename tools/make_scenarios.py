@@ -102,10 +102,10 @@ SHORT_MEASURED = {
                         radvio=(2.74, 0.505, 0.398), rrxio=(3.82, 1.69, 0.745)),
     "indoor_fog2": dict(rio=(2.48, 0.493, 0.234), vio=None,
                         radvio=(2.48, 0.493, 0.234), rrxio=(2.86, 1.34, 0.238)),
-    "field1": dict(rio=None, vio=(26.0, 4.25, 31.7),
-                   radvio=None, rrxio=(21.5, 3.15, 24.9)),
+    "field1": dict(rio=(11.1, 3.99, 1.53), vio=(26.0, 4.25, 31.7),
+                   radvio=(25.8, 4.11, 29.7), rrxio=(21.5, 3.15, 24.9)),
     "field2": dict(rio=None, vio=None,
-                   radvio=None, rrxio=None),
+                   radvio=(42.4, 7.99, 49.1), rrxio=None),
 }
 
 # The paper's table (full-length sequences): APE m, RPE@10 m m, drift cm/m; None: ×; "-" where

@@ -26,7 +26,7 @@ trajectory:
 sensors:
   imu: {rate_hz: 200}
 expected:
-  rio: {status: failed}  # measured: fails; paper: fails
+  rio: {status: ok, ape_max_m: 20, rpe10_max_m: 7, drift_max_cm_per_m: 2.7}  # measured 11.1 / 3.99 / 1.53; paper: fails
   vio: {status: ok, ape_max_m: 46, rpe10_max_m: 7.5, drift_max_cm_per_m: 56}  # measured 26 / 4.25 / 31.7; paper: works, APE 3.931 RPE 0.34 drift 0.242
-  radvio: {status: failed}  # measured: fails; paper: works, APE 1.834 RPE 0.291 drift 0.097
+  radvio: {status: ok, ape_max_m: 46, rpe10_max_m: 7.2, drift_max_cm_per_m: 52}  # measured 25.8 / 4.11 / 29.7; paper: works, APE 1.834 RPE 0.291 drift 0.097
   rrxio: {status: ok, ape_max_m: 38, rpe10_max_m: 5.6, drift_max_cm_per_m: 44}  # measured 21.5 / 3.15 / 24.9; paper: works, APE 3.751 RPE 0.312 drift 0.209

@@ -28,5 +28,5 @@ sensors:
 expected:
   rio: {status: failed}  # measured: fails; paper: fails
   vio: {status: failed}  # measured: fails; paper: works, APE 1.754 RPE 0.259 drift 0.061
-  radvio: {status: failed}  # measured: fails; paper: works, APE 1.859 RPE 0.221 drift 0.08
+  radvio: {status: ok, ape_max_m: 75, rpe10_max_m: 14, drift_max_cm_per_m: 86}  # measured 42.4 / 7.99 / 49.1; paper: works, APE 1.859 RPE 0.221 drift 0.08
   rrxio: {status: failed}  # measured: fails; paper: works, APE 1.423 RPE 0.245 drift 0.037
