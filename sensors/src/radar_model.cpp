@@ -132,8 +132,52 @@ void RadarModel::collectReturns(const Eigen::Vector3d& origin_I, const Eigen::Ma
       out.push_back(ret);
       ++stats.ghosts;
     }
+    if (params_.multipath_triangles)
+      addTriangles(origin_I, R_RI, v_R, world, k, h, h2, v2, out, stats);
   }
   stats.returns = static_cast<int>(out.size());
+}
+
+// Triangle paths of a bounce at A = h towards B = h2: radar → A → B → radar and its reverse, when
+// B is in the radar's line of sight. Length L = d1 + d2 + d3 (reported at L / 2), radial speed
+// L̇ / 2 = (v2 + v3) / 2 with v2 the mirror path's one-way rate and v3 = B's own radial speed; the
+// first arrives from B's bearing, the second along the ray to A. One specular bounce: power
+// ∝ ρ_A ρ_B cos_A cos_B √(G_A G_B) / ((d1 + d2)² d3²), with the ghost loss.
+void RadarModel::addTriangles(const Eigen::Vector3d& origin_I,
+                              const Eigen::Matrix3d& R_RI,
+                              const Eigen::Vector3d& v_R,
+                              const RayCaster& world,
+                              size_t k,
+                              const RayHit& h,
+                              const RayHit& h2,
+                              double v2,
+                              std::vector<Return>& out,
+                              RadarScanStats& stats) const {
+  const Eigen::Vector3d to_b = h2.point_I - origin_I;
+  const double d3 = to_b.norm();
+  if (!(d3 > 1e-6)) return;
+  const Eigen::Vector3d mu_b_I = to_b / d3;
+  const RayHit direct = world.cast(origin_I, mu_b_I, d3 + 1e-3);
+  if (!direct.hit() || direct.distance < d3 - 1e-3 * std::max(1.0, d3)) return;  // B hidden
+  const Eigen::Vector3d mu_b = R_RI * mu_b_I;
+  const Eigen::Vector3d& mu_a = rays_R_[k];
+  const double v3 = radialSpeed(mu_b, v_R, R_RI * h2.velocity_I);
+  const double to_a = h.distance + (h2.point_I - h.point_I).norm();
+  const double cos_a = h.hasNormal() ? std::abs(mu_a.dot(R_RI * h.normal_I)) : 1.0;
+  const double cos_b = h2.hasNormal() ? std::abs(mu_b_I.dot(h2.normal_I)) : 1.0;
+  const double g_b = inFieldOfView(mu_b) ? gain(azimuth(mu_b), elevation(mu_b)) : 0.0;
+  const double g = std::sqrt(gain(azimuth(mu_a), elevation(mu_a)) * g_b);
+  const double snr = fromDb(params_.snr_at_1m_db - params_.ghost_loss_db) /
+                     (params_.rays_per_bin * params_.rays_per_bin) * h.reflectivity *
+                     h2.reflectivity * cos_a * cos_b * g / (to_a * to_a * d3 * d3);
+  const double half = 0.5 * (to_a + d3), v_tri = 0.5 * (v2 + v3);
+  Return ret;
+  for (const Eigen::Vector3d* mu : {&mu_b, &mu_a}) {
+    if (g_b > 0.0 && makeReturn(half, *mu, v_tri, snr, static_cast<int>(k), ret)) {
+      out.push_back(ret);
+      ++stats.ghosts;
+    }
+  }
 }
 
 std::vector<RadarModel::Target> RadarModel::mergeCells(std::vector<Return>& returns) const {

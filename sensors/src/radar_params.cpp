@@ -102,6 +102,7 @@ void RadarParams::read(config::MapReader& r) {
   for (const DoubleKey& k : kDoubleKeys) r.optional(k.key, this->*k.member, within<double>(k.bounds));
   for (const IntKey& k : kIntKeys) r.optional(k.key, this->*k.member, within<int>(k.bounds));
   r.optional("multipath_ghosts", multipath_ghosts);
+  r.optional("multipath_triangles", multipath_triangles);
   r.optional("peak_grouping", peak_grouping);
   const auto [key, problem] = crossKeyProblem(*this);
   if (!key.empty()) r.fail(key, problem);
@@ -129,6 +130,7 @@ void RadarParams::write(YAML::Emitter& out) const {
   }
   for (const IntKey& k : kIntKeys) out << YAML::Key << k.key << YAML::Value << this->*k.member;
   out << YAML::Key << "multipath_ghosts" << YAML::Value << multipath_ghosts;
+  out << YAML::Key << "multipath_triangles" << YAML::Value << multipath_triangles;
   out << YAML::Key << "peak_grouping" << YAML::Value << peak_grouping;
 }
 

@@ -337,6 +337,39 @@ TEST(RadarModel, MultipathGhostAppearsAtThePathLength) {
   EXPECT_GT(near13(scanOnce(params, world)), 0);
 }
 
+// A side wall and a far wall, the radar moving sideways: a mirror ghost's radial speed matches the
+// bearing it is reported at (−μᵀ v), a triangle path's does not: it averages the two ends' rates,
+// −(μ_A + μ_B)ᵀ v / 2, and is reported along μ_A or μ_B.
+TEST(RadarModel, TriangleMultipathIsDopplerInconsistentMirrorGhostsAreNot) {
+  RadarParams params = quietParams();
+  params.max_points = 100000;
+  params.peak_grouping = false;
+  params.multipath_ghosts = true;
+  params.ghost_loss_db = 0.0;  // strong enough to be detected in this small world
+  params.snr_at_1m_db = 70.0;
+  AnalyticRayCaster world;
+  AnalyticPlane side;
+  side.point_I = {0, 2, 0};
+  side.normal_I = {0, -1, 0};
+  world.addPlane(side);
+  world.addPlane(wallAtX(8.0));
+  BodyMotion motion;
+  motion.v_IB_I = {0.0, 2.0, 0.0};
+  auto inconsistent = [&](const RadarScan& s) {
+    int n = 0;
+    for (const RadarPoint& p : s.points) {
+      n += std::abs(p.v_r - radialSpeed(bearingOf(p), motion.v_IB_I)) > 0.3;
+    }
+    return n;
+  };
+  const RadarScan mirror = scanOnce(params, world, motion);
+  EXPECT_EQ(inconsistent(mirror), 0);
+  params.multipath_triangles = true;
+  const RadarScan triangles = scanOnce(params, world, motion);
+  EXPECT_GT(triangles.points.size(), mirror.points.size());
+  EXPECT_GT(inconsistent(triangles), 0);
+}
+
 TEST(RadarModel, StampedAtFrameStartWithChirpDuration) {
   const AnalyticRayCaster world = clutterScene(0.5);
   const RadarScan scan = RadarModel(RadarParams(), {}, 1).scan(123456789, 0, {}, world);

@@ -84,6 +84,16 @@ class RadarModel {
                       std::vector<Return>& out, RadarScanStats& stats) const;
   bool makeReturn(double range, const Eigen::Vector3d& mu_R, double v_r, double snr_lin,
                   int ray, Return& out) const;
+  void addTriangles(const Eigen::Vector3d& origin_I,
+                    const Eigen::Matrix3d& R_RI,
+                    const Eigen::Vector3d& v_R,
+                    const RayCaster& world,
+                    size_t k,
+                    const RayHit& h,
+                    const RayHit& h2,
+                    double v2,
+                    std::vector<Return>& out,
+                    RadarScanStats& stats) const;
   std::vector<Target> mergeCells(std::vector<Return>& returns) const;
   std::vector<Target> keepPeaks(const std::vector<Target>& targets) const;
   bool measure(const Target& target, uint64_t scan_index, uint32_t draw, RadarPoint& out) const;

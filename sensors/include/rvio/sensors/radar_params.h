@@ -13,7 +13,7 @@
 //     snr_at_1m_db: 55            snr_threshold_db: 12    gain_at_fov_edge_db: -6
 //     snr_fluctuation_db: 1.0     bearing_noise_scale: 1.0
 //     max_points: 100             false_alarms_per_scan: 0    peak_grouping: true
-//     multipath_ghosts: false     ghost_loss_db: 10
+//     multipath_ghosts: false     ghost_loss_db: 10       multipath_triangles: false
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -56,6 +56,10 @@ struct RadarParams {
   bool peak_grouping = true;
   double false_alarms_per_scan = 0.0;  ///< Poisson mean of noise detections per frame
   bool multipath_ghosts = false;       ///< specular single-bounce ghosts
+  /// With multipath_ghosts: also the two triangle paths of each bounce (radar → A → B → radar and
+  /// back the other way, B seen directly). Their radial speed averages both ends' rates, so it
+  /// does not match the bearing they arrive along (the mirror ghost's does).
+  bool multipath_triangles = false;
   double ghost_loss_db = 10.0;         ///< extra loss of a ghost path
 
   /// Reads the keys above from `reader`, reporting bad values and impossible combinations to its
