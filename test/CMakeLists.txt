@@ -4,11 +4,15 @@
 #   slow/      full-length scenarios                 (on demand: ctest --preset all)
 include(GoogleTest)
 
+# Each label also gets a target building just its tests: `cmake --build ... --target unit_tests`
+# (the sanitizer build of CI builds only what the unit label runs).
 function(rvio_add_tests folder label)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  add_custom_target(${label}_tests)
   foreach(src ${test_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
+    add_dependencies(${label}_tests ${name})
     target_link_libraries(${name} PRIVATE sim sensors scenes eval estimator GTest::gtest_main
                                           GTest::gmock)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
