@@ -26,6 +26,8 @@ int runReplay(const std::vector<std::string>& args) {
               "estimator threads: configurations spread over N threads while the main thread\n"
               "reads and decodes the dataset; 0 = all on the main thread (as radvio run).\n"
               "Same estimates for every N (default: one thread per configuration)")
+      .flag("save-features", "write each image with the tracked features drawn on it (PNG) "
+                             "into DIR/<name>/features/<config>/")
       .flag("no-figures", "skip the matplotlib figures");
   addEstimatorOptions(p);
   try {
@@ -37,12 +39,14 @@ int runReplay(const std::vector<std::string>& args) {
     const auto t0 = std::chrono::steady_clock::now();
     const sim::DatasetReader dataset(p.positionals()[0]);
     sim::RunPipeline pipeline(configs, dataset.calibration(), settings, jobs);
+    const std::string name = p.has("name") ? p.get("name") : dataset.info().name;
+    if (p.has("save-features")) pipeline.saveFeatureImages(p.get("out") + "/" + name);
     dataset.play(pipeline);
     pipeline.finish();
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     eval::RunOutput run;
-    run.scenario = p.has("name") ? p.get("name") : dataset.info().name;
+    run.scenario = name;
     run.ground_truth = sim::groundTruthTrajectory(dataset.groundTruth());
     if (run.ground_truth.empty()) {
       std::cerr << "radvio replay: " << p.positionals()[0]

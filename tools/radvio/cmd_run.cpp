@@ -45,6 +45,8 @@ int runRun(const std::vector<std::string>& args) {
       .option("seed", "N", "sensor-noise seed, replacing the scenario's seed")
       .option("progress", "FILE", "rewrite FILE with 'sim_s total_s wall_s' every simulated second")
       .flag("no-figures", "skip the matplotlib figures")
+      .flag("save-features", "write each image with the tracked features drawn on it (PNG) "
+                             "into DIR/<name>/features/<config>/")
       .flag("check", "exit 3 if the scenario's expected outcome is not met");
   addEstimatorOptions(p);
   try {
@@ -55,6 +57,7 @@ int runRun(const std::vector<std::string>& args) {
       scenario.seed = static_cast<uint64_t>(p.getInt("seed", 0, 9'000'000'000'000'000'000LL));
     }
     scenario.estimator = estimatorSettings(p, scenario.estimator);
+    if (p.has("save-features")) pipeline.saveFeatureImages(p.get("out") + "/" + scenario.name);
     sim::RunPipeline pipeline(configs, sim::scenarioCalibration(scenario), scenario.estimator);
     sim::FaultInjector faults(scenario.faults, scenario.seed, pipeline);
     const std::string progress_file = p.has("progress") ? p.get("progress") : "";

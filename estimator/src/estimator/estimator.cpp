@@ -291,6 +291,11 @@ void Estimator::Impl::emit(EstimatorOutput::Source source) {
     fo.inv_distance_sigma =
         std::sqrt(std::max(0.0, s.P(s.layout.invDistance(i), s.layout.invDistance(i))));
     fo.pixel = tracks[i].pixel;
+    Eigen::Matrix2d j_pix;
+    const int b = s.layout.bearing(i);
+    if (camera.projectBearing(f.bearing, &j_pix)) {
+      fo.pixel_covariance = j_pix * s.P.block<2, 2>(b, b) * j_pix.transpose();
+    }
     o.features.push_back(fo);
   }
   o.health = health;

@@ -2,9 +2,14 @@
 // configuration, fed every message, its outputs collected as the configuration's trajectory.
 #include "estimator_run.h"
 
+#include <deque>
+#include <filesystem>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
 
 #include "rvio/estimator/estimator.h"
+#include "rvio/estimator/feature_image.h"
 #include "rvio/estimator/radar/configurations.h"
 
 namespace rvio::sim {
@@ -53,8 +58,14 @@ class EstimatorRun : public ConfigurationRun {
     drain();
   }
   void onImage(const Image& m) override {
+    if (!feature_dir_.empty()) pending_images_.push_back(m);
     estimator_.addImage(m);
     drain();
+  }
+  void saveFeatureImages(const std::string& dir) override {
+    if (!estimator_.config().vision.enabled) return;
+    std::filesystem::create_directories(dir);
+    feature_dir_ = dir;
   }
   void onRadar(const RadarScan& m) override {
     estimator_.addRadar(m);
@@ -74,6 +85,9 @@ class EstimatorRun : public ConfigurationRun {
  private:
   void drain() {
     for (const estimator::EstimatorOutput& o : estimator_.takeOutputs()) {
+      if (!feature_dir_.empty() && o.source == estimator::EstimatorOutput::Source::kImage) {
+        writeFeatureImage(o);
+      }
       if (!poses_.empty() && o.t_ns <= poses_.back().t_ns) continue;  // one pose per stamp
       eval::StampedPose p;
       p.t_ns = o.t_ns;
@@ -91,8 +105,24 @@ class EstimatorRun : public ConfigurationRun {
     }
   }
 
+  // The image an output was computed from (images wait in pending_images_ until processed).
+  void writeFeatureImage(const estimator::EstimatorOutput& o) {
+    while (!pending_images_.empty() && pending_images_.front().t_ns < o.t_ns) {
+      pending_images_.pop_front();  // rejected or dropped by the estimator: nothing to draw
+    }
+    if (pending_images_.empty() || pending_images_.front().t_ns != o.t_ns) return;
+    const std::string path = feature_dir_ + "/" + std::to_string(o.t_ns) + ".png";
+    if (!cv::imwrite(path, feature_drawer_.draw(pending_images_.front().gray, o))) {
+      throw std::runtime_error("cannot write " + path);
+    }
+    pending_images_.pop_front();
+  }
+
   std::string name_;
   estimator::Estimator estimator_;
+  std::string feature_dir_;  // empty: no feature images
+  std::deque<Image> pending_images_;
+  estimator::FeatureImageDrawer feature_drawer_;
   eval::Trajectory poses_;
   std::shared_ptr<estimator::radar::RadarFusion> fusion_;
   std::vector<eval::RadarUpdateRecord> updates_;

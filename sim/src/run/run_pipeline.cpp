@@ -35,6 +35,12 @@ RunPipeline::RunPipeline(const std::vector<std::string>& configurations,
 
 RunPipeline::~RunPipeline() = default;
 
+void RunPipeline::saveFeatureImages(const std::string& run_dir) {
+  for (Entry& e : entries_) {
+    if (e.run) e.run->saveFeatureImages(run_dir + "/features/" + e.name);
+  }
+}
+
 void RunPipeline::addPassenger(const std::string& name, MessageSink* sink) { fan_.add(name, sink); }
 
 std::string RunPipeline::failureOf(const std::string& configuration) const {

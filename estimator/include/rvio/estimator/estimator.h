@@ -71,6 +71,8 @@ struct FeatureOutput {
   double inv_distance = 0.0;
   double inv_distance_sigma = 0.0;
   Vec2 pixel = Vec2::Zero();     ///< last predicted/updated pixel
+  /// px², J_pix P_μμ J_pixᵀ of the bearing after the update (zero if it does not project).
+  Eigen::Matrix2d pixel_covariance = Eigen::Matrix2d::Zero();
 };
 
 struct EstimatorOutput {

@@ -25,6 +25,9 @@ class ConfigurationRun : public MessageSink {
   /// The estimate (poses at the estimator's output stamps), divergence flag, radar update records
   /// and radar extrinsic estimates.
   virtual eval::ConfigurationOutput output() const = 0;
+  /// From now on, write every processed image with the tracked features drawn on it as
+  /// DIR/<t_ns>.png (estimator/feature_image.h). Configurations without vision ignore it.
+  virtual void saveFeatureImages(const std::string& dir) { (void)dir; }
 };
 
 /// The paper's four, in the table's order.

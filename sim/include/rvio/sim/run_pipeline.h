@@ -25,6 +25,10 @@ class RunPipeline : public MessageSink {
               const EstimatorSettings& settings = {}, int worker_threads = 0);
   ~RunPipeline() override;
 
+  /// Every configuration with vision writes its feature images into
+  /// RUN_DIR/features/<configuration>/<t_ns>.png (ConfigurationRun::saveFeatureImages).
+  void saveFeatureImages(const std::string& run_dir);
+
   /// A consumer that is not a configuration (e.g. a DatasetWriter): fed after them, not scored.
   void addPassenger(const std::string& name, MessageSink* sink);
 
