@@ -187,7 +187,8 @@ TEST(EstimatorConfig, DefaultsAreTheDocumentedValues) {
   EXPECT_DOUBLE_EQ(c.vision.chi2_threshold, 9.21);
   EXPECT_DOUBLE_EQ(c.vision.iekf_stop_norm, 1e-4);
   EXPECT_EQ(c.vision.iekf_max_iterations, 20);
-  EXPECT_DOUBLE_EQ(c.vision.init_distance_m, 2.0);
+  EXPECT_DOUBLE_EQ(c.vision.init_distance_m, 10.0);
+  EXPECT_DOUBLE_EQ(c.vision.init_inv_distance_var_factor, 4.0);
   EXPECT_NO_THROW(c.validate());
 }
 

@@ -56,9 +56,14 @@ struct VisionConfig {
   double refresh_min_score = 5.0;
   double refresh_score_ratio = 0.75;
   // Initialisation of new features.
-  double init_distance_m = 2.0;         ///< fallback d (ρ = 0.5)
+  /// Fallback d when no median is available: 10 m (ρ = 0.1) with Var(ρ) = 4 ρ² (σ_ρ = 0.2, so
+  /// the 2σ range is d ≥ 1.7 m). ROVIO's handheld 2 m with 0.5 ρ² (σ_ρ = 0.35) put the flying
+  /// scenes' 5–30 m features 1–1.5σ too close with an overconfident prior: forest1 vio flew 3 %
+  /// too fast (mean velocity error 0.11 m/s, NEES 39) and field1 lost every ground feature out of
+  /// the predicted frame (drift 132 %); with 10 m / 4: 0.054 m/s, NEES 13.5, field1 2.3 %.
+  double init_distance_m = 10.0;
   double init_bearing_var = 1e-5;       ///< rad² per tangent axis
-  double init_inv_distance_var_factor = 0.5;  ///< Var(ρ) = factor · ρ²
+  double init_inv_distance_var_factor = 4.0;  ///< Var(ρ) = factor · ρ²
   double median_max_relative_sigma = 0.3;     ///< features with σ_d/d below join the median
   int median_min_features = 4;                ///< more than 3 such features needed
   double min_inv_distance = 1e-6;             ///< ρ is clamped above this (d ≤ 10⁶ m)
