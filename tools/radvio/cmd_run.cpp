@@ -57,8 +57,8 @@ int runRun(const std::vector<std::string>& args) {
       scenario.seed = static_cast<uint64_t>(p.getInt("seed", 0, 9'000'000'000'000'000'000LL));
     }
     scenario.estimator = estimatorSettings(p, scenario.estimator);
-    if (p.has("save-features")) pipeline.saveFeatureImages(p.get("out") + "/" + scenario.name);
     sim::RunPipeline pipeline(configs, sim::scenarioCalibration(scenario), scenario.estimator);
+    if (p.has("save-features")) pipeline.saveFeatureImages(p.get("out") + "/" + scenario.name);
     sim::FaultInjector faults(scenario.faults, scenario.seed, pipeline);
     const std::string progress_file = p.has("progress") ? p.get("progress") : "";
     const sim::FlightRecord flight =
