@@ -104,8 +104,8 @@ SHORT_MEASURED = {
                         radvio=(2.48, 0.493, 0.234), rrxio=(2.86, 1.34, 0.238)),
     "field1": dict(rio=(11.1, 3.99, 1.53), vio=(26.0, 4.25, 31.7),
                    radvio=(25.8, 4.11, 29.7), rrxio=(21.5, 3.15, 24.9)),
-    "field2": dict(rio=None, vio=None,
-                   radvio=(42.4, 7.99, 49.1), rrxio=None),
+    "field2": dict(rio=None, vio=(10.5, 2.40, 6.54),
+                   radvio=(42.4, 7.99, 49.1), rrxio=(10.9, 2.58, 8.63)),
 }
 
 # The paper's table (full-length sequences): APE m, RPE@10 m m, drift cm/m; None: ×; "-" where
