@@ -94,8 +94,9 @@ SHORT_MEASURED = {
                     radvio=(9.24, 3.57, 17.5), rrxio=(4.04, 2.76, 10.9)),
     "forest4": dict(rio=(1.91, 2.09, 4.44), vio=(1.03, 0.595, 1.17),
                     radvio=(2.15, 2.98, 2.27), rrxio=(3.18, 2.59, 4.29)),
-    "indoor_dark1": dict(rio=(3.15, 1.37, 16.1), vio=(7.75, 5.14, 45.3),
-                         radvio=(3.15, 1.37, 16.1), rrxio=(2.09, 0.806, 11)),
+    # indoor_dark1: measured on main 7431cf9 with the dark camera at 10 ms / 12 dB.
+    "indoor_dark1": dict(rio=(0.360, 0.167, 1.36), vio=(0.457, 0.341, 0.44),
+                         radvio=(0.301, 0.124, 1.02), rrxio=(0.276, 0.118, 0.88)),
     "indoor_dark2": dict(rio=(2.99, 1.67, 9.19), vio=(5.03, 3.62, 29.3),
                          radvio=(2.99, 1.67, 9.19), rrxio=(0.565, 0.507, 5.7)),
     "indoor_fog1": dict(rio=(2.74, 0.505, 0.398), vio=None,
@@ -207,7 +208,10 @@ def main():
         write(short, name + "_short", short_header % (name, "0.6 of a lap of its S-turns"), scene,
               path(0.6), speed, imu, short_expected(name))
 
-    dark = ("sensors:\n  imu: {rate_hz: 200}\n  camera:\n    lighting:\n      ambient: 0\n"
+    # In the dark the camera runs as its auto-exposure would: 10 ms at 12 dB (default 5 ms, 0 dB).
+    # At the default exposure the onboard-lit walls reach only 6-21 DN and FAST finds no corner.
+    dark = ("sensors:\n  imu: {rate_hz: 200}\n  camera:\n"
+            "    exposure: {exposure_ms: 10, gain_db: 12}\n    lighting:\n      ambient: 0\n"
             "      headlight: 0\n      scene_lights: false\n      sky: 0\n"
             "      onboard_light: {enabled: %s}\n")
     ring = [(0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (5, 0), (5, 1), (5, 2), (4, 2), (3, 2),

@@ -32,6 +32,7 @@ trajectory:
 sensors:
   imu: {rate_hz: 200}
   camera:
+    exposure: {exposure_ms: 10, gain_db: 12}
     lighting:
       ambient: 0
       headlight: 0
@@ -39,7 +40,7 @@ sensors:
       sky: 0
       onboard_light: {enabled: true}
 expected:
-  rio: {status: ok, ape_max_m: 5.6, rpe10_max_m: 2.4, drift_max_cm_per_m: 29}  # measured 3.15 / 1.37 / 16.1; paper: works, APE 0.371 RPE 0.055 drift 0.205
-  vio: {status: ok, ape_max_m: 14, rpe10_max_m: 9, drift_max_cm_per_m: 80}  # measured 7.75 / 5.14 / 45.3; paper: works, APE 0.55 RPE 0.112 drift 0.227
-  radvio: {status: ok, ape_max_m: 5.6, rpe10_max_m: 2.4, drift_max_cm_per_m: 29}  # measured 3.15 / 1.37 / 16.1; paper: works, APE 0.476 RPE 0.045 drift 0.22
-  rrxio: {status: ok, ape_max_m: 3.7, rpe10_max_m: 1.5, drift_max_cm_per_m: 20}  # measured 2.09 / 0.806 / 11; paper: works, APE 0.7 RPE 0.118 drift 0.112
+  rio: {status: ok, ape_max_m: 0.63, rpe10_max_m: 0.3, drift_max_cm_per_m: 2.4}  # measured 0.36 / 0.167 / 1.36; paper: works, APE 0.371 RPE 0.055 drift 0.205
+  vio: {status: ok, ape_max_m: 0.8, rpe10_max_m: 0.6, drift_max_cm_per_m: 1}  # measured 0.457 / 0.341 / 0.44; paper: works, APE 0.55 RPE 0.112 drift 0.227
+  radvio: {status: ok, ape_max_m: 0.53, rpe10_max_m: 0.3, drift_max_cm_per_m: 1.8}  # measured 0.301 / 0.124 / 1.02; paper: works, APE 0.476 RPE 0.045 drift 0.22
+  rrxio: {status: ok, ape_max_m: 0.5, rpe10_max_m: 0.3, drift_max_cm_per_m: 1.6}  # measured 0.276 / 0.118 / 0.88; paper: works, APE 0.7 RPE 0.118 drift 0.112
