@@ -192,6 +192,8 @@ def main():
 
     forest_expect = expected(rio=ok % (8, 3, 8), vio=ok % (8, 3, 8), radvio=ok % (5, 2, 5),
                              rrxio=ok % (8, 3, 8))
+    forest1_expect = expected(rio=ok % (8, 3, 1), vio=ok % (8, 3, 1), radvio=ok % (5, 2, 1),
+                              rrxio=ok % (8, 3, 8))
     # forest: the lane x²/a² + y²/b² = 1 is kept free of trunks; S-turns inside the 4 m lane
     forests = [("forest1", 20.0, 11.0, 1.9, 4.0, 1, 0.0),
                ("forest2", 17.0, 11.5, 2.0, 4.5, 2, 0.7),
@@ -204,7 +206,10 @@ def main():
                  "lane_a_m: %g, lane_b_m: %g, lane_width_m: 4}") % (seed, a, b)
         path = lambda laps: ellipse_path(a, b, laps, 24, 1.6, 0.4, wiggle=0.8, wiggles_per_lap=10,
                                          phase=phase)
-        write(out, name, header, scene, path(laps), speed, imu, forest_expect)
+        # forest1 also holds issues 5 and 6's end-to-end bound: final drift below 1 % of the
+        # distance for vio, rio and radvio (measured at 7431cf9: 0.245 / 0.240 / 0.136 cm/m).
+        expect = forest1_expect if name == "forest1" else forest_expect
+        write(out, name, header, scene, path(laps), speed, imu, expect)
         write(short, name + "_short", short_header % (name, "0.6 of a lap of its S-turns"), scene,
               path(0.6), speed, imu, short_expected(name))
 
