@@ -104,6 +104,10 @@ void RadarParams::read(config::MapReader& r) {
   r.optional("multipath_ghosts", multipath_ghosts);
   r.optional("multipath_triangles", multipath_triangles);
   r.optional("peak_grouping", peak_grouping);
+  double noise = 0.0;
+  if (r.optional("doppler_noise_std_mps", noise, within<double>(kPositive))) {
+    doppler_noise_std_mps = noise;
+  }
   const auto [key, problem] = crossKeyProblem(*this);
   if (!key.empty()) r.fail(key, problem);
 }
@@ -120,6 +124,9 @@ void RadarParams::validate() const {
   for (const IntKey& k : kIntKeys) {
     if (!k.bounds.contains(this->*k.member)) complain(k.key, k.bounds, this->*k.member);
   }
+  if (doppler_noise_std_mps && !kPositive.contains(*doppler_noise_std_mps)) {
+    complain("doppler_noise_std_mps", kPositive, *doppler_noise_std_mps);
+  }
   const auto [key, problem] = crossKeyProblem(*this);
   if (!key.empty()) throw std::invalid_argument("radar parameter '" + key + "' " + problem);
 }
@@ -132,6 +139,10 @@ void RadarParams::write(YAML::Emitter& out) const {
   out << YAML::Key << "multipath_ghosts" << YAML::Value << multipath_ghosts;
   out << YAML::Key << "multipath_triangles" << YAML::Value << multipath_triangles;
   out << YAML::Key << "peak_grouping" << YAML::Value << peak_grouping;
+  if (doppler_noise_std_mps) {
+    out << YAML::Key << "doppler_noise_std_mps" << YAML::Value
+        << shortestDecimal(*doppler_noise_std_mps);
+  }
 }
 
 std::string RadarParams::toYaml(int indent) const {

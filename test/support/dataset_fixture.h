@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <opencv2/core.hpp>
+#include <sstream>
+#include <string>
 
 #include "rvio/sim/dataset.h"
 
@@ -114,6 +118,18 @@ inline void writeRestingDataset(const std::string& dir, double seconds) {
     w.addGroundTruth(g);
   }
   w.finish();
+}
+
+/// Rewrites `file` without its lines that contain `text` (e.g. to drop a calibration key).
+inline void removeLinesContaining(const std::string& file, const std::string& text) {
+  std::ifstream in(file);
+  std::istringstream lines(std::string((std::istreambuf_iterator<char>(in)), {}));
+  std::string out;
+  for (std::string l; std::getline(lines, l);) {
+    if (l.find(text) == std::string::npos) out += l + "\n";
+  }
+  in.close();
+  std::ofstream(file) << out;
 }
 
 }  // namespace rvio::sim::test_support

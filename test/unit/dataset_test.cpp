@@ -247,35 +247,23 @@ TEST(Dataset, CorruptImageDataIsAnError) {
 
 TEST(Dataset, MissingCalibrationKeys) {
   expectError("no_intrinsics", [](const std::string& d) {
-    const std::string f = d + "/cam0/camchain.yaml";
-    std::ifstream in(f);
-    std::string text((std::istreambuf_iterator<char>(in)), {}), out;
-    std::istringstream lines(text);
-    for (std::string l; std::getline(lines, l);) {
-      if (l.find("intrinsics") == std::string::npos) out += l + "\n";
-    }
-    std::ofstream(f) << out;
+    test_support::removeLinesContaining(d + "/cam0/camchain.yaml", "intrinsics");
   }, "cam0/camchain.yaml:\\d+:\\d+: 'cam0.intrinsics' is required");
   expectError("no_noise", [](const std::string& d) {
-    const std::string f = d + "/imu0/imu.yaml";
-    std::ifstream in(f);
-    std::string text((std::istreambuf_iterator<char>(in)), {}), out;
-    std::istringstream lines(text);
-    for (std::string l; std::getline(lines, l);) {
-      if (l.find("gyroscope_noise_density") == std::string::npos) out += l + "\n";
-    }
-    std::ofstream(f) << out;
+    test_support::removeLinesContaining(d + "/imu0/imu.yaml", "gyroscope_noise_density");
   }, "imu0/imu.yaml.*gyroscope_noise_density.*required");
   expectError("no_radar_extrinsics", [](const std::string& d) {
-    const std::string f = d + "/radar0/radar.yaml";
-    std::ifstream in(f);
-    std::string text((std::istreambuf_iterator<char>(in)), {}), out;
-    std::istringstream lines(text);
-    for (std::string l; std::getline(lines, l);) {
-      if (l.find("p_BR_B") == std::string::npos) out += l + "\n";
-    }
-    std::ofstream(f) << out;
+    test_support::removeLinesContaining(d + "/radar0/radar.yaml", "p_BR_B");
   }, "radar0/radar.yaml.*p_BR_B.*required");
+}
+
+TEST(Dataset, RadarNoiseIsReadBackOrNotStated) {
+  const std::string dir = freshDir("radar_noise");
+  writeSmallDataset(dir);
+  EXPECT_EQ(DatasetReader(dir).calibration().radar->doppler_noise_std_mps,
+            calibration().radar->doppler_noise_std_mps);
+  test_support::removeLinesContaining(dir + "/radar0/radar.yaml", "doppler_noise_std_mps");
+  EXPECT_FALSE(DatasetReader(dir).calibration().radar->doppler_noise_std_mps);  // real data
 }
 
 }  // namespace

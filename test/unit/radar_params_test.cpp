@@ -87,6 +87,22 @@ TEST(RadarParams, BadSettingsGetAClearError) {
   EXPECT_EQ(errorOf("radar:\n  v_max_mps: 4.2\n"), "");
 }
 
+TEST(RadarParams, StatedDopplerNoiseGivesTheHarnessVariance) {
+  const RadarParams p;
+  ASSERT_TRUE(p.doppler_noise_std_mps);
+  EXPECT_EQ(*p.doppler_noise_std_mps * *p.doppler_noise_std_mps, 0.02);  // exactly, see the header
+  RadarParams q;
+  q.doppler_noise_std_mps = 0.25;
+  EXPECT_EQ(readYaml("radar:\n" + q.toYaml(2)).doppler_noise_std_mps, 0.25);
+  q.doppler_noise_std_mps.reset();  // not stated: no key written
+  EXPECT_EQ(q.toYaml().find("doppler_noise_std_mps"), std::string::npos);
+  const std::string bad = errorOf("radar:\n  doppler_noise_std_mps: 0\n");
+  EXPECT_NE(bad.find("radar.yaml:2:"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("radar.doppler_noise_std_mps"), std::string::npos) << bad;
+  q.doppler_noise_std_mps = -1.0;
+  EXPECT_THROW(q.validate(), std::invalid_argument);
+}
+
 TEST(RadarParams, ValidateNamesTheKey) {
   RadarParams p;
   p.fov_az_deg = 180.0;

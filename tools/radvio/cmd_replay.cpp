@@ -38,6 +38,12 @@ int runReplay(const std::vector<std::string>& args) {
                                    : static_cast<int>(configs.size());
     const auto t0 = std::chrono::steady_clock::now();
     const sim::DatasetReader dataset(p.positionals()[0]);
+    if (dataset.calibration().radar && !dataset.calibration().radar->doppler_noise_std_mps) {
+      std::cerr << "radvio replay: radar0/radar.yaml states no doppler_noise_std_mps: the Doppler "
+                   "noise variance is the estimator's default, "
+                << estimator::radar::DopplerUpdateConfig().noise_variance
+                << " m²/s², unless --estimator-config sets radar.doppler.noise_variance\n";
+    }
     sim::RunPipeline pipeline(configs, dataset.calibration(), settings, jobs);
     const std::string name = p.has("name") ? p.get("name") : dataset.info().name;
     if (p.has("save-features")) pipeline.saveFeatureImages(p.get("out") + "/" + name);

@@ -8,6 +8,8 @@
 
 #include "args.h"
 #include "command.h"
+#include "run_common.h"
+#include "rvio/estimator/radar/odometry_overrides.h"
 #include "rvio/eval/results_table.h"
 #include "rvio/sim/expected_outcome.h"
 #include "rvio/sim/run_jobs.h"
@@ -40,6 +42,8 @@ int runSuite(const std::vector<std::string>& args) {
       .option("jobs", "N", "scenarios flown at a time", "2")
       .option("configs", "LIST", "passed to radvio run", "rio,vio,radvio,rrxio")
       .option("seed", "N", "passed to radvio run")
+      .option("estimator-config", "FILE", "passed to radvio run (checked first):\n" +
+                                              std::string(kEstimatorConfigHelp))
       .flag("no-figures", "passed to radvio run");
   try {
     if (!p.parse(args)) return 0;
@@ -52,6 +56,11 @@ int runSuite(const std::vector<std::string>& args) {
     std::vector<std::string> run_args = {"--out", out, "--configs", p.get("configs")};
     if (p.has("seed")) run_args.insert(run_args.end(), {"--seed", p.get("seed")});
     if (p.has("no-figures")) run_args.push_back("--no-figures");
+    if (p.has("estimator-config")) {
+      const std::string file = fs::absolute(p.get("estimator-config")).string();
+      estimator::radar::loadOdometryOverrides(file);  // a bad file: one error, nothing flown
+      run_args.insert(run_args.end(), {"--estimator-config", file});
+    }
 
     std::vector<sim::RunJob> jobs;
     for (const std::string& f : files) {

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "args.h"
+#include "rvio/estimator/radar/odometry_overrides.h"
 #include "rvio/eval/plots.h"
 
 namespace rvio::tools {
@@ -35,10 +36,19 @@ void addEstimatorOptions(ArgParser& p) {
   p.option("radar-prior-error-deg", "X,Y,Z",
            "perturb every estimator's radar rotation prior by this rotation vector (degrees,\n"
            "radar frame, q_BR ⊗ Exp(θ)), e.g. 0,80,0 (the paper's 80° about the radar y axis);\n"
-           "replaces the scenario's estimator.radar_rotation_prior_error_deg");
+           "replaces the scenario's estimator.radar_rotation_prior_error_deg")
+      .option("estimator-config", "FILE", kEstimatorConfigHelp);
 }
 
+const char* const kEstimatorConfigHelp =
+    "YAML of estimator settings applied over every configuration's preset and the harness's\n"
+    "settings (estimator keys and radar:; under rio:/vio:/radvio:/rrxio: for one only;\n"
+    "see README 'Estimator settings')";
+
 sim::EstimatorSettings estimatorSettings(const ArgParser& p, sim::EstimatorSettings base) {
+  if (p.has("estimator-config")) {
+    base.overrides = estimator::radar::loadOdometryOverrides(p.get("estimator-config"));
+  }
   if (!p.has("radar-prior-error-deg")) return base;
   const std::string text = p.get("radar-prior-error-deg");
   Eigen::Vector3d v;

@@ -12,9 +12,12 @@ namespace rvio::tools {
 /// "rio,vio" -> {"rio", "vio"}; throws UsageError naming an unknown or repeated configuration.
 std::vector<std::string> parseConfigurationList(const std::string& list);
 
-/// Declares --radar-prior-error-deg on `p` (shared by run and replay).
+/// Declares --radar-prior-error-deg and --estimator-config on `p` (shared by run and replay).
 void addEstimatorOptions(ArgParser& p);
-/// `base` with the options of addEstimatorOptions applied; throws UsageError on a bad value.
+/// Help of --estimator-config (also suite's).
+extern const char* const kEstimatorConfigHelp;
+/// `base` with the options of addEstimatorOptions applied; throws UsageError on a bad value and
+/// config::ConfigError on a bad --estimator-config file.
 sim::EstimatorSettings estimatorSettings(const ArgParser& p, sim::EstimatorSettings base = {});
 
 /// Writes the run folder (metrics.json, TUM files, CSVs), draws its figures unless `figures` is

@@ -20,6 +20,10 @@ void readOdometryConfig(config::MapReader& r, OdometryConfig& out) {
   if (r.optional("configuration", name, config::oneOf({"rio", "vio", "radvio", "rrxio"}))) {
     out = OdometryConfig::preset(name);
   }
+  readOdometrySettings(r, out);
+}
+
+void readOdometrySettings(config::MapReader& r, OdometryConfig& out) {
   config::MapReader radar = r.map("radar");
   readRadarFusionConfig(radar, out.radar);
   radar.finish();

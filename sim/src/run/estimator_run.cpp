@@ -6,17 +6,16 @@
 #include <filesystem>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "rvio/estimator/estimator.h"
 #include "rvio/estimator/feature_image.h"
 #include "rvio/estimator/radar/configurations.h"
+#include "rvio/estimator/radar/odometry_overrides.h"
 
 namespace rvio::sim {
 namespace {
-
-/// Doppler noise variance the harness gives the estimator, m²/s² (see makeEstimatorRun).
-constexpr double kHarnessDopplerVariance = 0.02;
 
 /// Every input the estimator rejected, by its Health counter's name (metrics.json "rejected").
 std::map<std::string, int64_t> rejectedCounts(const estimator::Health& h) {
@@ -131,27 +130,31 @@ class EstimatorRun : public ConfigurationRun {
 
 }  // namespace
 
-std::unique_ptr<ConfigurationRun> makeEstimatorRun(const std::string& name,
-                                                   const DatasetCalibration& calibration,
-                                                   const EstimatorSettings& settings) {
+estimator::radar::OdometryConfig harnessOdometryConfig(const std::string& name,
+                                                       const DatasetCalibration& calibration,
+                                                       const EstimatorSettings& settings) {
   estimator::radar::OdometryConfig config = estimator::radar::OdometryConfig::preset(name);
   if (calibration.camera) config.estimator.camera = *calibration.camera;
   config.estimator.filter.camera = calibration.T_BC;
-  const SensorExtrinsics radar_prior = radarPrior(calibration.T_BR, settings);
-  config.estimator.filter.radar = radar_prior;
-  // The simulated IWR6843 reports bearings on a 64-bin sine grid with SNR-dependent noise
-  // (σ_sin = sin 29° / √(2 SNR): 0.03–0.09 at 12–20 dB), so a point's radial speed errs by
-  // |v| σ_sin ≈ 0.1–0.3 m/s at 4 m/s, on top of the 0.133 m/s Doppler bins. The paper's 0.002 m²/s²
-  // (the library default, for the real sensor) is overconfident for it; 0.02 m²/s² (σ 0.14 m/s)
-  // cut forest1's rio APE from 6.5 to 1.7 m and radvio's drift from 1.11 to 0.64 cm/m.
-  config.radar.doppler.noise_variance = kHarnessDopplerVariance;
-  // the recovery's aliasing guard needs the simulated radar's Doppler limit
+  config.estimator.filter.radar = radarPrior(calibration.T_BR, settings);
   if (calibration.radar) {
+    const std::optional<double>& sigma = calibration.radar->doppler_noise_std_mps;
+    if (sigma) config.radar.doppler.noise_variance = *sigma * *sigma;
+    // the recovery's aliasing guard needs the radar's Doppler limit
     config.radar.doppler.max_unambiguous_speed_mps = calibration.radar->v_max_mps;
   }
+  estimator::radar::applyOdometryOverrides(settings.overrides, config);
+  return config;
+}
+
+std::unique_ptr<ConfigurationRun> makeEstimatorRun(const std::string& name,
+                                                   const DatasetCalibration& calibration,
+                                                   const EstimatorSettings& settings) {
+  const estimator::radar::OdometryConfig config =
+      harnessOdometryConfig(name, calibration, settings);
   auto run = std::make_unique<EstimatorRun>(name, config.estimator);
   if (config.radar.mode != estimator::radar::RadarMode::kOff) {
-    run->attachRadar(config.radar, radar_prior);
+    run->attachRadar(config.radar, config.estimator.filter.radar);
   }
   return run;
 }

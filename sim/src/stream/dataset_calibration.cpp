@@ -190,6 +190,7 @@ void readRadarYaml(const std::string& path, sensors::RadarParams& params, Sensor
   ext.required("p_BR_B", T_BR.p_BS_B);
   ext.finish();
   config::MapReader radar = top.map("radar", true);
+  params.doppler_noise_std_mps.reset();  // a recording states its own, or none (real data)
   params.read(radar);
   radar.finish();
   top.finish();

@@ -14,10 +14,12 @@
 //     snr_fluctuation_db: 1.0     bearing_noise_scale: 1.0
 //     max_points: 100             false_alarms_per_scan: 0    peak_grouping: true
 //     multipath_ghosts: false     ghost_loss_db: 10       multipath_triangles: false
+//     doppler_noise_std_mps: 0.1414213562373095
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <string>
 
 #include "rvio/config/yaml_config.h"
@@ -61,6 +63,16 @@ struct RadarParams {
   /// does not match the bearing they arrive along (the mirror ghost's does).
   bool multipath_triangles = false;
   double ghost_loss_db = 10.0;         ///< extra loss of a ghost path
+
+  /// The sensor's stated per-point radial-speed error σ, m/s: what the harness gives the
+  /// estimator as its Doppler noise (variance σ²). Not used to simulate: the model's error comes
+  /// from the Doppler bins and the bearing noise above. For this model: bearings on a 64-bin sine
+  /// grid with σ_sin = sin 29° / √(2 SNR) (0.03–0.09 at 12–20 dB) make a point's radial speed err
+  /// by |v| σ_sin ≈ 0.1–0.3 m/s at 4 m/s, on top of the 0.133 m/s bins; σ = √0.02 (0.14 m/s)
+  /// cut forest1's rio APE from 6.5 to 1.7 m and radvio's drift from 1.11 to 0.64 cm/m against
+  /// the 0.045 m/s (0.002 m²/s²) of the paper's real sensor, the estimator's default.
+  /// Empty: not stated (a recording whose radar.yaml lacks the key); the estimator's default.
+  std::optional<double> doppler_noise_std_mps = 0.1414213562373095;  // √0.02: σ² == 0.02 exactly
 
   /// Reads the keys above from `reader`, reporting bad values and impossible combinations to its
   /// Diagnostics. The caller may read more keys (e.g. extrinsics) and then calls reader.finish().

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "rvio/estimator/radar/configurations.h"
 #include "rvio/eval/run_folder.h"
 #include "rvio/sim/dataset.h"
 #include "rvio/sim/estimator_settings.h"
@@ -44,6 +45,16 @@ const std::vector<std::string>& knownConfigurationNames();
 std::unique_ptr<ConfigurationRun> makeConfigurationRun(const std::string& name,
                                                        const DatasetCalibration& calibration,
                                                        const EstimatorSettings& settings = {});
+
+/// The estimator settings of configuration `name` (rio, vio, radvio, rrxio) in the harness: the
+/// preset (OdometryConfig::preset), then what the harness sets: the calibration's camera
+/// intrinsics and extrinsics, the radar prior (radarPrior), the Doppler noise variance σ² from
+/// the radar's stated doppler_noise_std_mps (none stated: the estimator's default) and the
+/// radar's Doppler limit v_max_mps for the aliasing guard; then settings.overrides, which win.
+/// Throws config::ConfigError for a bad override.
+estimator::radar::OdometryConfig harnessOdometryConfig(const std::string& name,
+                                                       const DatasetCalibration& calibration,
+                                                       const EstimatorSettings& settings);
 
 /// The strapdown stand-in: p, v, q integrated from the IMU (trapezoidal on the body rates, mean
 /// specific force over the interval), started at rest with roll and pitch from the first second's

@@ -8,6 +8,9 @@
 // about the radar's own axes, as every rotation perturbation here): [0, 80, 0] is the paper's
 // "rotation prior perturbed by 80° about the radar y axis". The sensor itself, its calibration in a
 // recording and the truth the figures compare with stay unperturbed.
+//
+// `overrides` (`--estimator-config FILE`, rvio/estimator/radar/odometry_overrides.h) are applied
+// last, over the preset and what the harness sets (harnessOdometryConfig, configuration_run.h).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -16,15 +19,19 @@
 #include <string>
 
 #include "rvio/config/yaml_config.h"
+#include "rvio/estimator/radar/odometry_overrides.h"
 #include "rvio/messages.h"
 
 namespace rvio::sim {
 
 struct EstimatorSettings {
   Eigen::Vector3d radar_rotation_prior_error_deg = Eigen::Vector3d::Zero();
+  estimator::radar::OdometryOverrides overrides;  ///< command line only, not in a scenario
 
+  /// Overrides compare by their file.
   bool operator==(const EstimatorSettings& o) const {
-    return radar_rotation_prior_error_deg == o.radar_rotation_prior_error_deg;
+    return radar_rotation_prior_error_deg == o.radar_rotation_prior_error_deg &&
+           overrides.file == o.overrides.file;
   }
 };
 

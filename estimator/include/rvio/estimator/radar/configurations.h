@@ -33,6 +33,9 @@ struct OdometryConfig {
 
 /// Reads `configuration`, the estimator keys and `radar:`; finishes the reader.
 void readOdometryConfig(config::MapReader& reader, OdometryConfig& out);
+/// Reads the estimator keys and `radar:` over `out` (no `configuration`: it stays `out`'s) and
+/// syncs the filter layout; finishes the reader.
+void readOdometrySettings(config::MapReader& reader, OdometryConfig& out);
 /// Loads a YAML file; throws config::ConfigError listing every problem.
 OdometryConfig loadOdometryConfig(const std::string& path);
 
