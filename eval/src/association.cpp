@@ -1,59 +1,80 @@
 #include "rvio/eval/association.h"
 
 #include <algorithm>
-#include <cstdlib>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 
 namespace rvio::eval {
 namespace {
 
-void requireIncreasing(const Trajectory& t, const char* what) {
-  for (size_t i = 1; i < t.size(); ++i) {
-    if (t[i].t_ns <= t[i - 1].t_ns) {
-      throw std::invalid_argument(std::string("associate: ") + what +
-                                  " stamps must increase strictly");
+void requireIncreasing(const Trajectory& ground_truth) {
+  if (ground_truth.empty()) throw std::invalid_argument("associate: the ground truth has no pose");
+  for (size_t i = 1; i < ground_truth.size(); ++i) {
+    if (ground_truth[i].t_ns <= ground_truth[i - 1].t_ns) {
+      throw std::invalid_argument("associate: ground-truth stamps must increase strictly");
     }
   }
 }
 
-// Index of the stamp in `stamps` nearest to `t`; the earlier one on a tie (numpy.argmin).
-size_t nearest(const std::vector<TimeNs>& stamps, TimeNs t) {
-  const auto it = std::lower_bound(stamps.begin(), stamps.end(), t);
-  if (it == stamps.begin()) return 0;
-  if (it == stamps.end()) return stamps.size() - 1;
-  const size_t hi = static_cast<size_t>(it - stamps.begin());
-  return (t - stamps[hi - 1] <= stamps[hi] - t) ? hi - 1 : hi;
+std::string seconds(TimeNs t_ns) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6f s", nsToSeconds(t_ns));
+  return buf;
+}
+
+// The pose at t_ns of increasing, non-empty ground truth; `gap_ns` gets the bracket used (0 on an
+// exact sample).
+StampedPose interpolate(const Trajectory& gt, TimeNs t_ns, TimeNs max_gap_ns, TimeNs& gap_ns) {
+  const auto after = std::lower_bound(
+      gt.begin(), gt.end(), t_ns, [](const StampedPose& p, TimeNs t) { return p.t_ns < t; });
+  if (after != gt.end() && after->t_ns == t_ns) {
+    gap_ns = 0;
+    return *after;
+  }
+  if (after == gt.begin() || after == gt.end()) {
+    throw std::invalid_argument("associate: estimate stamp t=" + seconds(t_ns) +
+                                " is outside the ground truth [" + seconds(gt.front().t_ns) + ", " +
+                                seconds(gt.back().t_ns) + "]");
+  }
+  const StampedPose& a = *(after - 1);
+  const StampedPose& b = *after;
+  gap_ns = b.t_ns - a.t_ns;
+  if (gap_ns > max_gap_ns) {
+    throw std::invalid_argument("associate: estimate stamp t=" + seconds(t_ns) +
+                                " falls in a ground-truth gap from " + seconds(a.t_ns) + " to " +
+                                seconds(b.t_ns) + ", longer than the " + seconds(max_gap_ns) +
+                                " allowed");
+  }
+  const double s = static_cast<double>(t_ns - a.t_ns) / static_cast<double>(gap_ns);
+  StampedPose out;
+  out.t_ns = t_ns;
+  out.p_IB_I = (1.0 - s) * a.p_IB_I + s * b.p_IB_I;
+  out.q_IB = a.q_IB.slerp(s, b.q_IB).normalized();  // Eigen's slerp takes the shorter arc
+  return out;
 }
 
 }  // namespace
 
-Association associate(const Trajectory& reference,
+StampedPose groundTruthAt(const Trajectory& ground_truth, TimeNs t_ns, TimeNs max_gap_ns) {
+  requireIncreasing(ground_truth);
+  TimeNs gap_ns = 0;
+  return interpolate(ground_truth, t_ns, max_gap_ns, gap_ns);
+}
+
+Association associate(const Trajectory& ground_truth,
                       const Trajectory& estimate,
                       const AssociationOptions& options) {
-  requireIncreasing(reference, "reference");
-  requireIncreasing(estimate, "estimate");
+  requireIncreasing(ground_truth);
   Association out;
-  if (reference.empty() || estimate.empty()) return out;
-
-  // evo iterates over the shorter trajectory; with equal sizes over the second (the estimate).
-  const bool iterate_reference = reference.size() < estimate.size();
-  const Trajectory& shorter = iterate_reference ? reference : estimate;
-  const Trajectory& longer = iterate_reference ? estimate : reference;
-  const TimeNs shorter_offset = iterate_reference ? 0 : options.estimate_offset_ns;
-  const TimeNs longer_offset = iterate_reference ? options.estimate_offset_ns : 0;
-
-  std::vector<TimeNs> longer_stamps;
-  longer_stamps.reserve(longer.size());
-  for (const StampedPose& p : longer) longer_stamps.push_back(p.t_ns + longer_offset);
-
-  for (const StampedPose& s : shorter) {
-    const TimeNs t = s.t_ns + shorter_offset;
-    const size_t j = nearest(longer_stamps, t);
-    const TimeNs dt = std::llabs(longer_stamps[j] - t);
-    if (dt > options.max_difference_ns) continue;
-    out.max_abs_difference_ns = std::max(out.max_abs_difference_ns, dt);
-    out.reference.push_back(iterate_reference ? s : longer[j]);
-    out.estimate.push_back(iterate_reference ? longer[j] : s);
+  out.reference.reserve(estimate.size());
+  out.estimate.reserve(estimate.size());
+  for (StampedPose p : estimate) {
+    p.t_ns += options.estimate_offset_ns;
+    TimeNs gap_ns = 0;
+    out.reference.push_back(interpolate(ground_truth, p.t_ns, options.max_gap_ns, gap_ns));
+    out.largest_gap_ns = std::max(out.largest_gap_ns, gap_ns);
+    out.estimate.push_back(p);
   }
   return out;
 }

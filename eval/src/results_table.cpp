@@ -200,7 +200,7 @@ ResultsTable formatResultsTable(const std::vector<RunMetrics>& runs) {
   // all-pairs RPE, labelled, beside the main table
   std::vector<std::string> ap_head = {"Sequence"};
   for (const auto& [key, title] : paperConfigurations()) ap_head.push_back(title);
-  md << "\n## RPE over 10 m, all pairs (pairs from the ground truth, ±1 m) [m]\n\n"
+  md << "\n## RPE over 10 m, all pairs (pairs from the estimate, ±1 m; evo --all_pairs) [m]\n\n"
      << markdownRow(ap_head) << markdownRule(1, n_configs);
   for (const RunMetrics& run : runs) {
     std::vector<std::string> row = {run.scenario}, unused;

@@ -94,8 +94,13 @@ RunMetrics writeRunFolder(const std::string& dir, const RunOutput& run, Evaluati
   metrics.real_time_factor = run.real_time_factor;
   metrics.drift_variant = run.drift_variant;
   options.path_length_m = metrics.length_m;
+  fs::create_directories(path(kGroundTruthAtStampsDir));
   for (const ConfigurationOutput& c : run.configurations) {
     writeTum(path(c.name + ".tum"), c.estimate);
+    // the same association evaluateConfiguration scores with: evo reproduces the metrics from
+    // this file and <config>.tum with Δt = 0
+    writeTum(path(std::string(kGroundTruthAtStampsDir) + "/" + c.name + ".tum"),
+             associate(run.ground_truth, c.estimate, options.association).reference);
     if (!c.radar_updates.empty())
       writeRadarUpdatesCsv(path(c.name + "_updates.csv"), c.radar_updates);
     if (!c.radar_extrinsic.empty()) {

@@ -67,14 +67,9 @@ ConfigurationMetrics evaluateConfiguration(const std::string& name,
     fail(m, *bad);
     return m;
   }
+  // throws std::invalid_argument for a stamp that has no ground truth (association.h): a data or
+  // harness error, not an estimator failure
   const Association a = associate(reference, estimate, options.association);
-  if (a.estimate.empty()) {
-    std::ostringstream s;
-    s << "no estimated pose within " << nsToSeconds(options.association.max_difference_ns) * 1e3
-      << " ms of a ground-truth stamp";
-    fail(m, s.str());
-    return m;
-  }
 
   const Trajectory aligned = alignOrigin(a.reference, a.estimate);
   m.ape = computeStats(apeTranslationErrors(a.reference, aligned));
@@ -83,8 +78,7 @@ ConfigurationMetrics evaluateConfiguration(const std::string& name,
   rpe.delta_m = options.rpe_delta_m;
   rpe.delta_tolerance = options.rpe_delta_tolerance;
   m.rpe10 = computeStats(rpeTranslation(a.reference, aligned, rpe).errors);
-  rpe.pairing = RpePairing::kAllPairs;
-  rpe.distances_from = RpeDistancesFrom::kReference;
+  rpe.pairing = RpePairing::kAllPairs;  // pairs from the estimate too, as evo's --all_pairs
   m.rpe10_all_pairs = computeStats(rpeTranslation(a.reference, aligned, rpe).errors);
   m.ape_m = rmseOf(m.ape);
   m.rpe10_m = rmseOf(m.rpe10);
@@ -149,6 +143,13 @@ class Reader {
       error(key, std::string("must be a number or null, got ") + jsonTypeName(v->type()));
     }
     return v->asNumber();
+  }
+
+  /// A key every metrics.json has: absent is an error (a silently missing value would be scored
+  /// as "cannot be computed"); an explicit null is nullopt.
+  std::optional<double> requiredNumber(const std::string& key) const {
+    if (!get(key)) error(key, "is required (null when it cannot be computed)");
+    return number(key);
   }
 
   std::string string(const std::string& key, bool required) const {
@@ -252,9 +253,9 @@ RunMetrics runMetricsFromJson(const Json& json, const std::string& source) {
   const Reader r(json, source);
   RunMetrics m;
   m.scenario = r.string("scenario", true);
-  m.length_m = r.number("length_m");
-  m.duration_s = r.number("duration_s");
-  m.real_time_factor = r.number("real_time_factor");
+  m.length_m = r.requiredNumber("length_m");
+  m.duration_s = r.requiredNumber("duration_s");
+  m.real_time_factor = r.requiredNumber("real_time_factor");
   m.drift_variant = r.string("drift_variant", false);
   if (m.drift_variant.empty()) m.drift_variant = "final";
   if (m.drift_variant != "final" && m.drift_variant != "return_to_start") {
@@ -271,13 +272,13 @@ RunMetrics runMetricsFromJson(const Json& json, const std::string& source) {
     }
     cm.failed = status == "failed";
     cm.failure_reason = c.string("reason", false);
-    cm.ape_m = c.number("ape_m");
-    cm.rpe10_m = c.number("rpe10_m");
-    cm.rpe10_all_pairs_m = c.number("rpe10_all_pairs_m");
-    cm.drift_cm_per_m = c.number("drift_cm_per_m");
-    cm.return_to_start_cm_per_m = c.number("return_to_start_cm_per_m");
-    cm.ms_per_image = c.number("ms_per_image");
-    cm.ms_per_radar_scan = c.number("ms_per_radar_scan");
+    cm.ape_m = c.requiredNumber("ape_m");
+    cm.rpe10_m = c.requiredNumber("rpe10_m");
+    cm.rpe10_all_pairs_m = c.requiredNumber("rpe10_all_pairs_m");
+    cm.drift_cm_per_m = c.requiredNumber("drift_cm_per_m");
+    cm.return_to_start_cm_per_m = c.requiredNumber("return_to_start_cm_per_m");
+    cm.ms_per_image = c.requiredNumber("ms_per_image");
+    cm.ms_per_radar_scan = c.requiredNumber("ms_per_radar_scan");
     cm.ape = c.stats("ape");
     cm.rpe10 = c.stats("rpe10");
     cm.rpe10_all_pairs = c.stats("rpe10_all_pairs");

@@ -2,15 +2,20 @@
 // well-formed metrics.json; replay of the recording equals the live run byte for byte.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
+#include "rvio/eval/json.h"
 #include "rvio/eval/process.h"
-#include "support/files.h"
-#include "support/radvio_process.h"
 #include "rvio/eval/run_metrics.h"
+#include "rvio/eval/trajectory.h"
 #include "rvio/sim/dataset.h"
+#include "support/files.h"
+#include "support/metrics_json_keys.h"
+#include "support/radvio_process.h"
 
 namespace {
 
@@ -22,35 +27,96 @@ const std::string kTmp = std::string(RVIO_TEST_TMP_DIR) + "/pipeline_run";
 const std::string kScenario = std::string(RVIO_SOURCE_DIR) + "/test/data/scenarios/pipeline_short.yaml";
 const std::string kConfigs = "imu,rio,vio,radvio,rrxio";
 
-
+// The short flight extended to a full loop of the lane for 14 s (~31 m), long enough for every
+// metric, consecutive 10 m RPE included (it needs ≥ 20 m), to be computed.
+std::string writeLoopScenario() {
+  std::string text = readFile(kScenario);
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("pipeline_short.yaml: no '" + from + "'");
+    text.replace(at, from.size(), to);
+  };
+  replace("name: pipeline_short", "name: pipeline_loop");
+  replace("duration_s: 8", "duration_s: 14");
+  replace("[-8, 0, 1.5]]",
+          "[-8, 0, 1.5], [-5.66, -3.54, 1.6], [0, -5, 1.7], [5.66, -3.54, 1.6], "
+          "[8, 0, 1.5]]");
+  const std::string path = kTmp + "/pipeline_loop.yaml";
+  std::ofstream(path) << text;
+  return path;
+}
 
 TEST(PipelineRun, RunWritesAWellFormedRunFolder) {
+  using rvio::eval::Json;
   fs::remove_all(kTmp + "/run");
   fs::create_directories(kTmp);
-  const auto r = radvio({"run", kScenario, "--out", kTmp + "/run", "--configs", kConfigs,
-                         "--progress", kTmp + "/progress.txt", "--check"});
+  const auto r = radvio({"run",
+                         writeLoopScenario(),
+                         "--out",
+                         kTmp + "/run",
+                         "--configs",
+                         kConfigs,
+                         "--progress",
+                         kTmp + "/progress.txt",
+                         "--check"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::string dir = kTmp + "/run/pipeline_short";
+  const std::string dir = kTmp + "/run/pipeline_loop";
   for (const char* f : {"groundtruth.tum", "imu.tum", "metrics.json", "figures/xy.png"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f << "\n" << r.output;
   }
-  const rvio::eval::RunMetrics m = rvio::eval::readRunMetrics(dir + "/metrics.json");
-  EXPECT_EQ(m.scenario, "pipeline_short");
-  ASSERT_EQ(m.configurations.size(), 5u);
-  for (const auto& c : m.configurations) {
-    EXPECT_TRUE(!c.failed || !c.failure_reason.empty()) << c.name;  // a failure says why
+
+  // every key of metrics.json present, and a finite number where the run is ok (the raw file: the
+  // reader's view could hide a missing key)
+  const Json j = Json::parse(readFile(dir + "/metrics.json"), "metrics.json");
+  const auto finiteNumber = [](const Json* v) {
+    return v && v->type() == Json::Type::kNumber && std::isfinite(v->asNumber());
+  };
+  for (const char* key : rvio::test_support::kRunMetricKeys) {
+    EXPECT_TRUE(finiteNumber(j.find(key))) << key;
   }
-  const auto* imu = m.find("imu");
-  ASSERT_TRUE(imu && !imu->failed);
-  ASSERT_TRUE(imu->ape_m);
-  EXPECT_NEAR(*m.duration_s, 8.0, 1e-6);
-  ASSERT_TRUE(m.length_m && m.real_time_factor);
-  EXPECT_GT(*m.length_m, 5.0);
+  const Json* configs = j.find("configurations");
+  ASSERT_TRUE(configs && configs->type() == Json::Type::kObject);
+  ASSERT_EQ(configs->members().size(), 5u);
+  for (const auto& [name, c] : configs->members()) {
+    SCOPED_TRACE(name);
+    const Json* status = c.find("status");
+    ASSERT_TRUE(status && status->type() == Json::Type::kString);
+    // every configuration flies this loop well: a failure here is a regression
+    EXPECT_EQ(status->asString(), "ok") << (c.find("reason") ? c.find("reason")->asString() : "");
+    for (const char* key : rvio::test_support::kConfigurationMetricKeys) {
+      ASSERT_TRUE(c.find(key)) << key << " missing";
+      if (status->asString() == "ok") {
+        EXPECT_TRUE(finiteNumber(c.find(key))) << key;
+      }
+    }
+    // the ground truth written at exactly the estimate's stamps (what is scored)
+    const auto estimate = rvio::eval::readTum(dir + "/" + name + ".tum");
+    const auto truth = rvio::eval::readTum(dir + "/groundtruth_at_stamps/" + name + ".tum");
+    ASSERT_EQ(truth.size(), estimate.size());
+    for (size_t k = 0; k < truth.size(); ++k) ASSERT_EQ(truth[k].t_ns, estimate[k].t_ns) << k;
+  }
+  const rvio::eval::RunMetrics m = rvio::eval::readRunMetrics(dir + "/metrics.json");
+  EXPECT_EQ(m.scenario, "pipeline_loop");
+  EXPECT_NEAR(*m.duration_s, 14.0, 1e-6);
+  EXPECT_GT(*m.length_m, 25.0);
   EXPECT_GT(*m.real_time_factor, 0.0);
   double sim_s = 0, total_s = 0, wall_s = 0;
   std::ifstream(kTmp + "/progress.txt") >> sim_s >> total_s >> wall_s;
-  EXPECT_NEAR(sim_s, 8.0, 1e-6);
-  EXPECT_NEAR(total_s, 8.0, 1e-6);
+  EXPECT_NEAR(sim_s, 14.0, 1e-6);
+  EXPECT_NEAR(total_s, 14.0, 1e-6);
+
+  // scoring from a metrics.json that lost a key is an error naming it, not a "−" in the table
+  const std::string text = readFile(dir + "/metrics.json");
+  const size_t at = text.find("\"rpe10_m\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::string broken_dir = kTmp + "/run_missing_key/pipeline_loop";
+  fs::create_directories(broken_dir);
+  std::ofstream(broken_dir + "/metrics.json")
+      << text.substr(0, at) + "\"rpe10_m_renamed\"" + text.substr(at + 9);
+  const auto table = radvio({"table", broken_dir, "--out", kTmp + "/table_missing_key"});
+  EXPECT_EQ(table.exit_code, 1) << table.output;
+  EXPECT_NE(table.output.find("'configurations.imu.rpe10_m' is required"), std::string::npos)
+      << table.output;
 }
 
 TEST(PipelineRun, ReplayOfTheRecordingEqualsTheLiveRun) {

@@ -79,7 +79,30 @@ TEST(EvalCommand, BadFilesAndArgumentsGiveClearErrors) {
 
   r = radvio({"eval", gt});
   EXPECT_EQ(r.exit_code, 2);
-  r = radvio({"eval", gt, gt, "--t-max-diff", "-1"});
+  r = radvio({"eval", gt, gt, "--max-gt-gap", "-1"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--t-max-diff"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--max-gt-gap"), std::string::npos) << r.output;
+}
+
+TEST(EvalCommand, EstimateStampWithoutGroundTruthIsAnError) {
+  // ground truth 0..4 s at 10 Hz; an estimate pose at 4.5 s has no ground truth to compare with
+  const std::string gt = lineTum("gt4.tum", 0.0);
+  const std::string est = lineTum("late.tum", 0.0, "4.5 45 0 0 0 0 0 1\n");
+  ProcessResult r = radvio({"eval", gt, est});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("late.tum against "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("estimate stamp t=4.500000 s is outside the ground truth [0.000000 s, "
+                          "4.000000 s]"),
+            std::string::npos)
+      << r.output;
+  // estimate poses between the 100 ms samples: interpolated, unless the gap allowed is shorter
+  const std::string mid = writeFile("mid.tum", "0.05 0.5 0 0 0 0 0 1\n3.95 39.5 0 0 0 0 0 1\n");
+  r = radvio({"eval", gt, mid, "--max-gt-gap", "0.1"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("longest interval 100.000 ms"), std::string::npos) << r.output;
+  r = radvio({"eval", gt, mid});  // default 20 ms
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("falls in a ground-truth gap from 0.000000 s to 0.100000 s"),
+            std::string::npos)
+      << r.output;
 }

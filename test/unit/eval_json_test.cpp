@@ -2,11 +2,17 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "rvio/eval/json.h"
 #include "rvio/eval/run_metrics.h"
+#include "support/metrics_json_keys.h"
 
 using namespace rvio::eval;
+using rvio::test_support::kConfigurationMetricKeys;
+using rvio::test_support::kRunMetricKeys;
 
 namespace {
 std::string parseError(const std::string& text) {
@@ -101,18 +107,8 @@ TEST(RunMetricsJson, RoundTripThroughAFile) {
   const Json j = toJson(m);
   const Json& c = *j.find("configurations")->find("vio");
   EXPECT_EQ(c.find("status")->asString(), "failed");
-  for (const char* key : {"ape_m",
-                          "rpe10_m",
-                          "rpe10_all_pairs_m",
-                          "drift_cm_per_m",
-                          "return_to_start_cm_per_m",
-                          "ms_per_image",
-                          "ms_per_radar_scan"}) {
-    EXPECT_TRUE(c.find(key)) << key;
-  }
-  for (const char* key : {"length_m", "duration_s", "real_time_factor"}) {
-    EXPECT_TRUE(j.find(key)) << key;
-  }
+  for (const char* key : kConfigurationMetricKeys) EXPECT_TRUE(c.find(key)) << key;
+  for (const char* key : kRunMetricKeys) EXPECT_TRUE(j.find(key)) << key;
 }
 
 TEST(RunMetricsJson, BadFieldsAreNamed) {
@@ -124,14 +120,64 @@ TEST(RunMetricsJson, BadFieldsAreNamed) {
     }
     return std::string("accepted");
   };
+  const std::string run =
+      "\"scenario\": \"s\", \"length_m\": 1, \"duration_s\": 2, "
+      "\"real_time_factor\": null, ";
   EXPECT_EQ(error("{\"configurations\": {}}"), "m.json: 'scenario' is required");
   EXPECT_EQ(error("{\"scenario\": \"s\", \"length_m\": \"long\", \"configurations\": {}}"),
             "m.json: 'length_m' must be a number or null, got a string");
-  EXPECT_EQ(error("{\"scenario\": \"s\", \"configurations\": {\"rio\": {\"status\": \"meh\"}}}"),
+  EXPECT_EQ(error("{" + run + "\"configurations\": {\"rio\": {\"status\": \"meh\"}}}"),
             "m.json: 'configurations.rio.status' must be \"ok\" or \"failed\", got \"meh\"");
-  EXPECT_EQ(error("{\"scenario\": \"s\"}"), "m.json: 'configurations' is required");
+  EXPECT_EQ(error("{" + run.substr(0, run.size() - 2) + "}"),
+            "m.json: 'configurations' is required");
   EXPECT_THROW(readRunMetrics(std::string(RVIO_TEST_TMP_DIR) + "/no/such/metrics.json"),
                std::runtime_error);
+}
+
+// Scoring reads metrics.json: a key that is missing is an error naming it, never a silent null.
+TEST(RunMetricsJson, EveryRequiredKeyMissingIsAnError) {
+  RunMetrics m;
+  m.scenario = "s";
+  m.length_m = 10.0;
+  ConfigurationMetrics c;
+  c.name = "radvio";
+  c.ape_m = 0.5;
+  m.configurations = {c};
+  const Json full = toJson(m);
+  ASSERT_NO_THROW(runMetricsFromJson(full, "m.json"));
+  const auto without = [](const Json& object, const std::string& key) {
+    Json out = Json::object();
+    for (const auto& [k, v] : object.members()) {
+      if (k != key) out.set(k, v);
+    }
+    return out;
+  };
+  for (const char* key : kRunMetricKeys) {
+    try {
+      runMetricsFromJson(without(full, key), "m.json");
+      ADD_FAILURE() << key << " missing was accepted";
+    } catch (const JsonError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "m.json: '" + std::string(key) + "' is required (null when it cannot be computed)");
+    }
+  }
+  std::vector<std::string> config_keys = {"status"};
+  config_keys.insert(
+      config_keys.end(), std::begin(kConfigurationMetricKeys), std::end(kConfigurationMetricKeys));
+  for (const std::string& key : config_keys) {
+    Json configs = Json::object();
+    configs.set("radvio", without(*full.find("configurations")->find("radvio"), key));
+    Json doc = without(full, "configurations");
+    doc.set("configurations", configs);
+    try {
+      runMetricsFromJson(doc, "m.json");
+      ADD_FAILURE() << key << " missing was accepted";
+    } catch (const JsonError& e) {
+      EXPECT_NE(std::string(e.what()).find("'configurations.radvio." + key + "' is required"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(Json, MutatedInputOnlyEverThrowsJsonError) {

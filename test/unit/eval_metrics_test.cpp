@@ -120,7 +120,8 @@ TEST(Drift, ConstantDrift) {
   // reference along x at 1 m per pose for 100 m; the estimate slides sideways 5 cm per metre:
   // eₖ = 0.05·k, APE RMSE = 0.05·√(mean k², k = 0..100) = 0.05·√3350,
   // final drift = 5 m / 100 m = 5 cm/m; RPE: every 10 m segment is 0.5 m off; all pairs from the
-  // reference: i = 0..90 (j = i + 10, 0.5 m) and i = 91 (9 m left, within ±1 m: 0.45 m).
+  // estimate (steps 1.00125 m): i = 0..90 (j = i + 10, 10.0125 m, 0.5 m off) and i = 91 (9.011 m
+  // left, within ±1 m: 0.45 m off); i = 92 has 8.01 m left, outside.
   const Trajectory ref = line(101);
   Trajectory est = ref;
   for (size_t k = 0; k < est.size(); ++k) est[k].p_IB_I.y() = 0.05 * static_cast<double>(k);
@@ -203,6 +204,17 @@ TEST_F(RpeScaleError, AllPairsFromTheEstimate) {
   for (double e : r.errors) EXPECT_DOUBLE_EQ(e, 2.0);
 }
 
+TEST_F(RpeScaleError, EvaluationTakesBothVariantsPairsFromTheEstimate) {
+  // evo's default for -d 10 -u m with and without --all_pairs: the estimate's distances, so the
+  // scored values are those of ConsecutivePairsFromTheEstimate and AllPairsFromTheEstimate
+  // (2.0 m over 4 and 33 pairs), not the reference's (2.5 m; all pairs √(198.8125/32) m)
+  const ConfigurationMetrics m = evaluateConfiguration("x", ref, est);
+  EXPECT_DOUBLE_EQ(*m.rpe10_m, 2.0);
+  EXPECT_EQ(m.rpe10->count, 4u);
+  EXPECT_DOUBLE_EQ(*m.rpe10_all_pairs_m, 2.0);
+  EXPECT_EQ(m.rpe10_all_pairs->count, 33u);
+}
+
 TEST(Rpe, AllPairsMatchesBruteForceArgmin) {
   // the binary search must pick what evo's argmin over every j > i picks, standing still included
   std::mt19937 rng(7);
@@ -237,38 +249,117 @@ TEST(Rpe, TooShortHasNoPairs) {
   EXPECT_FALSE(m.failed);
 }
 
-TEST(Association, NearestWithinToleranceAsEvo) {
-  // reference at 100 Hz; estimate at 10 Hz, offset by +3 ms, one pose 20 ms away from any stamp
-  Trajectory ref, est;
-  for (int k = 0; k < 100; ++k) ref.push_back(pose(k * 0.01, Eigen::Vector3d(k, 0, 0)));
-  for (int k = 0; k < 10; ++k) est.push_back(pose(k * 0.1 + 0.003, Eigen::Vector3d(10 * k, 0, 0)));
-  est.push_back(pose(1.01, Eigen::Vector3d(0, 0, 0)));  // 20 ms after the last reference stamp
-  const Association a = associate(ref, est);
-  ASSERT_EQ(a.estimate.size(), 10u);
-  for (size_t k = 0; k < 10; ++k) {
-    EXPECT_EQ(a.reference[k].t_ns, secondsToNs(k * 0.1));
-    EXPECT_EQ(a.estimate[k].t_ns, est[k].t_ns);
+// Ground truth at 100 Hz: t = 0 s at the origin heading 0, t = 0.01 s at (1, 2, −4) yawed 90°.
+Trajectory twoSampleGroundTruth() {
+  return {pose(0.0, {0, 0, 0}, yaw(0)), pose(0.01, {1, 2, -4}, yaw(M_PI / 2))};
+}
+
+TEST(Association, BetweenSamplesPositionIsLinearAndAttitudeSlerped) {
+  // t = 2.5 ms: s = 0.25, p = 0.25·(1, 2, −4) = (0.25, 0.5, −1); slerp of yaw 0 → 90° at 0.25 is
+  // yaw 22.5°: q = (w, z) = (cos 11.25°, sin 11.25°) = (0.98078528040323, 0.19509032201613)
+  const StampedPose p = groundTruthAt(twoSampleGroundTruth(), 2'500'000, 20'000'000);
+  EXPECT_EQ(p.t_ns, 2'500'000);
+  EXPECT_NEAR(p.p_IB_I.x(), 0.25, 1e-15);
+  EXPECT_NEAR(p.p_IB_I.y(), 0.5, 1e-15);
+  EXPECT_NEAR(p.p_IB_I.z(), -1.0, 1e-15);
+  EXPECT_NEAR(p.q_IB.w(), 0.98078528040323, 1e-13);
+  EXPECT_NEAR(p.q_IB.z(), 0.19509032201613, 1e-13);
+  EXPECT_NEAR(p.q_IB.x(), 0.0, 1e-15);
+  EXPECT_NEAR(p.q_IB.y(), 0.0, 1e-15);
+  // the same rotation written with the opposite sign: slerp still takes the shorter arc
+  Trajectory flipped = twoSampleGroundTruth();
+  flipped[1].q_IB.coeffs() *= -1.0;
+  const StampedPose f = groundTruthAt(flipped, 2'500'000, 20'000'000);
+  EXPECT_NEAR(std::abs(f.q_IB.w()), 0.98078528040323, 1e-13);
+  EXPECT_NEAR(std::abs(f.q_IB.z()), 0.19509032201613, 1e-13);
+  EXPECT_GT(f.q_IB.w() * f.q_IB.z(), 0.0);  // yaw +22.5°, not the long way round
+}
+
+TEST(Association, ASampleStampTakesTheSampleUnchanged) {
+  const Trajectory gt = twoSampleGroundTruth();
+  for (const StampedPose& s : gt) {
+    const StampedPose p = groundTruthAt(gt, s.t_ns, 0);  // no interval needed: no gap check
+    EXPECT_EQ(p.p_IB_I, s.p_IB_I);
+    EXPECT_EQ(p.q_IB.coeffs(), s.q_IB.coeffs());
   }
-  EXPECT_EQ(a.max_abs_difference_ns, 3'000'000);
-  AssociationOptions tight;
-  tight.max_difference_ns = 2'000'000;
-  EXPECT_TRUE(associate(ref, est, tight).estimate.empty());
-  tight.estimate_offset_ns = -3'000'000;  // undo the offset: exact matches again
-  EXPECT_EQ(associate(ref, est, tight).estimate.size(), 10u);
-  EXPECT_EQ(associate(ref, est, tight).max_abs_difference_ns, 0);
+  const Association a = associate(gt, gt, AssociationOptions{0, 0});
+  EXPECT_EQ(a.largest_gap_ns, 0);
+  ASSERT_EQ(a.reference.size(), 2u);
+  EXPECT_EQ(a.reference[1].p_IB_I, gt[1].p_IB_I);
 }
 
-TEST(Association, ExactStampsInSimulation) {
-  const Trajectory t = line(50);
-  const Association a = associate(t, t, AssociationOptions{0, 0});
-  EXPECT_EQ(a.estimate.size(), 50u);
-  EXPECT_EQ(a.max_abs_difference_ns, 0);
+// The message of the std::invalid_argument a call throws ("" if it does not throw).
+template <typename F>
+std::string invalidArgument(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
 }
 
-TEST(Association, TieTakesTheEarlierStamp) {
-  Trajectory ref = {pose(0.0, {0, 0, 0}), pose(0.002, {1, 0, 0}), pose(0.004, {2, 0, 0})};
-  Trajectory est = {pose(0.001, {0, 0, 0})};  // 1 ms from both 0 and 2 ms
-  EXPECT_EQ(associate(ref, est).reference[0].t_ns, 0);
+TEST(Association, StampOutsideTheGroundTruthIsAnError) {
+  const Trajectory gt = twoSampleGroundTruth();
+  EXPECT_EQ(invalidArgument([&] { groundTruthAt(gt, 10'000'001, 20'000'000); }),
+            "associate: estimate stamp t=0.010000 s is outside the ground truth "
+            "[0.000000 s, 0.010000 s]");
+  EXPECT_NE(invalidArgument([&] { groundTruthAt(gt, -1, 20'000'000); }).find("outside"),
+            std::string::npos);
+  // an estimate that runs on past the ground truth is refused, not scored on a shorter overlap
+  const Trajectory est = {pose(0.005, {0, 0, 0}), pose(0.02, {0, 0, 0})};
+  EXPECT_NE(invalidArgument([&] { associate(gt, est); }).find("t=0.020000 s is outside"),
+            std::string::npos);
+  EXPECT_NE(invalidArgument([&] { evaluateConfiguration("x", gt, est); }).find("outside"),
+            std::string::npos);
+  EXPECT_NE(invalidArgument([&] { groundTruthAt({}, 0, 20'000'000); }).find("no pose"),
+            std::string::npos);
+}
+
+TEST(Association, StampInAGapLongerThanTheToleranceIsAnError) {
+  // samples 40 ms apart: t = 30 ms is refused at the default 20 ms, interpolated at 50 ms
+  const Trajectory gt = {pose(0.0, {0, 0, 0}), pose(0.04, {4, 0, 0})};
+  EXPECT_EQ(invalidArgument([&] { groundTruthAt(gt, 30'000'000, 20'000'000); }),
+            "associate: estimate stamp t=0.030000 s falls in a ground-truth gap from 0.000000 s "
+            "to 0.040000 s, longer than the 0.020000 s allowed");
+  EXPECT_NEAR(groundTruthAt(gt, 30'000'000, 50'000'000).p_IB_I.x(), 3.0, 1e-15);
+}
+
+TEST(Association, EveryEstimateStampWithTheOffsetApplied) {
+  // ground truth at 100 Hz along x at 1 m per sample (100 m/s); estimate at 10 Hz stamped 3 ms
+  // late: at t = k·0.1 + 0.003 the truth is x = 10k + 0.3
+  Trajectory gt, est;
+  for (int k = 0; k <= 100; ++k) gt.push_back(pose(k * 0.01, Eigen::Vector3d(k, 0, 0)));
+  for (int k = 0; k < 10; ++k) est.push_back(pose(k * 0.1 + 0.003, Eigen::Vector3d(0, 0, 0)));
+  const Association a = associate(gt, est);
+  ASSERT_EQ(a.reference.size(), 10u);
+  for (size_t k = 0; k < 10; ++k) {
+    EXPECT_EQ(a.reference[k].t_ns, est[k].t_ns);
+    EXPECT_NEAR(a.reference[k].p_IB_I.x(), 10.0 * k + 0.3, 1e-9);
+  }
+  EXPECT_EQ(a.largest_gap_ns, 10'000'000);
+  AssociationOptions undo;
+  undo.estimate_offset_ns = -3'000'000;  // back on the samples: exact, no interpolation
+  const Association b = associate(gt, est, undo);
+  EXPECT_EQ(b.largest_gap_ns, 0);
+  EXPECT_EQ(b.estimate[1].t_ns, 100'000'000);
+  EXPECT_EQ(b.reference[1].p_IB_I.x(), 10.0);
+}
+
+TEST(Association, EstimateBetweenSamplesScoresAgainstTheTruthAtItsStamp) {
+  // an estimate exactly on the true path but stamped off the 200 Hz grid (mid-chirp radar
+  // updates, 2 ms past a sample): interpolated truth gives zero error, where the nearest sample
+  // would give 10 m/s · 2 ms = 2 cm
+  Trajectory gt, est;
+  for (int k = 0; k <= 2000; ++k) gt.push_back(pose(k * 0.005, Eigen::Vector3d(0.05 * k, 0, 0)));
+  for (int k = 0; k < 990; ++k) {
+    const double t = k * 0.01 + 0.002;
+    est.push_back(pose(t, Eigen::Vector3d(10.0 * t, 0, 0)));
+  }
+  const ConfigurationMetrics m = evaluateConfiguration("x", gt, est);
+  EXPECT_FALSE(m.failed) << m.failure_reason;
+  EXPECT_NEAR(*m.ape_m, 0.0, 1e-9);
+  EXPECT_NEAR(*m.rpe10_m, 0.0, 1e-9);
 }
 
 TEST(Failure, EstimatorFlagNanDivergenceAndShortCoverage) {
@@ -317,10 +408,6 @@ TEST(Failure, EstimatorFlagNanDivergenceAndShortCoverage) {
   EXPECT_NE(evaluateConfiguration("x", ref, early).failure_reason.find("covers only"),
             std::string::npos);
 
-  Trajectory late = ref;  // no stamp within 10 ms
-  for (auto& p : late) p.t_ns += 500'000'000;
-  EXPECT_NE(evaluateConfiguration("x", ref, late).failure_reason.find("no estimated pose within"),
-            std::string::npos);
   EXPECT_EQ(evaluateConfiguration("x", ref, {}).failure_reason, "no estimated pose");
   EXPECT_THROW(evaluateConfiguration("x", {}, ref), std::invalid_argument);
 }

@@ -100,7 +100,8 @@ TEST(ResultsTable, PaperLayoutBoldFailureAndDash) {
             "| field1 | 1263 | × | 3.931 | **1.834** | − | × | − | **0.291** | − | × | 0.242 "
             "| **0.097** | − |");
   // all-pairs RPE, labelled, ties share the bold
-  EXPECT_NE(t.markdown.find("## RPE over 10 m, all pairs"), std::string::npos);
+  EXPECT_NE(t.markdown.find("## RPE over 10 m, all pairs (pairs from the estimate, ±1 m"),
+            std::string::npos);
   EXPECT_EQ(lineStarting(t.markdown, "| forest1 | 0.200"),
             "| forest1 | 0.200 | 0.100 | **0.050** | **0.050** |");
   EXPECT_EQ(lineStarting(t.markdown, "| field1 | 1263.0"), "| field1 | 1263.0 | 421.0 | 1.25 |");

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 
 #include "rvio/sim/expected_outcome.h"
 #include "rvio/sim/scenario.h"
@@ -86,8 +87,27 @@ TEST(ScenarioFiles, ConditionsReachTheSensors) {
 }
 
 TEST(ScenarioFiles, FieldReachesBeyondTheDopplerLimit) {
-  EXPECT_EQ(YAML::LoadFile(kDir + "field1.yaml")["trajectory"]["speed_mps"].as<double>(), 11.4);
-  EXPECT_EQ(YAML::LoadFile(kDir + "field2.yaml")["trajectory"]["speed_mps"].as<double>(), 11.0);
+  // the flown trajectory (the generator the simulator uses, sampled at 20 Hz), not the YAML's
+  // nominal speed: its speed must pass the radar's Nyquist limit v_max (radial speeds beyond it
+  // wrap), for most of the flight
+  for (const char* name : {"field1", "field2"}) {
+    SCOPED_TRACE(name);
+    const Scenario s = loadScenario(kDir + name + ".yaml");
+    ASSERT_TRUE(s.sensors.radar.enabled);
+    const double v_max = s.sensors.radar.params.v_max_mps;
+    EXPECT_NEAR(v_max, 3.995, 1e-9);  // the paper's chirp table
+    const auto trajectory = makeTrajectory(s.trajectory);
+    double max_speed = 0;
+    int samples = 0, beyond = 0;
+    for (TimeNs t = 0; t <= trajectory->durationNs(); t += kNsPerSecond / 20) {
+      const double speed = trajectory->at(t).v_I.norm();
+      max_speed = std::max(max_speed, speed);
+      ++samples;
+      if (speed > v_max) ++beyond;
+    }
+    EXPECT_GT(max_speed, 2.5 * v_max) << max_speed;  // ~11 m/s against ±4 m/s
+    EXPECT_GT(beyond, samples / 2) << beyond << " of " << samples;
+  }
 }
 
 }  // namespace

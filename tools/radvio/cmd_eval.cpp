@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "args.h"
 #include "command.h"
@@ -39,26 +40,29 @@ int runEval(const std::vector<std::string>& args) {
   ArgParser p(
       "radvio eval",
       "Score an estimated trajectory against ground truth, both TUM files\n"
-      "('t tx ty tz qx qy qz qw'). Poses are associated by nearest stamp within\n"
-      "--t-max-diff (as evo). APE: translation RMSE after alignment by the first pose\n"
-      "(evo --align_origin). RPE over --delta metres: consecutive segments with pairs from\n"
-      "the estimate (evo's default), and all pairs with pairs from the ground truth\n"
-      "(+-10% tolerance). Final drift and return-to-start drift in cm/m of ground-truth\n"
-      "path length. Failures (NaN, divergence, early stop) are reported, exit code 0.");
+      "('t tx ty tz qx qy qz qw'). Every estimated pose is compared with the ground truth\n"
+      "at exactly its stamp: position interpolated linearly, attitude by slerp between the\n"
+      "two ground-truth samples around it. A stamp outside the ground truth, or between\n"
+      "samples more than --max-gt-gap apart, is an error (exit 1). APE: translation RMSE\n"
+      "after alignment by the first pose (evo --align_origin). RPE over --delta metres,\n"
+      "pairs from the estimate (evo's default): consecutive segments, and all pairs\n"
+      "(+-10% tolerance, evo --all_pairs). Final drift and return-to-start drift in cm/m\n"
+      "of ground-truth path length. Failures (NaN, divergence, early stop) are reported,\n"
+      "exit code 0.");
   p.positional("GT.tum EST.tum", "ground truth, then the estimate", 2)
       .option("json", "OUT", "also write the metrics as metrics.json-style JSON to OUT")
       .option("name", "LABEL", "configuration name used in the JSON", std::string("estimate"))
-      .option("t-max-diff",
+      .option("max-gt-gap",
               "S",
-              "largest stamp difference accepted by association [s]",
-              std::string("0.01"))
+              "longest ground-truth interval interpolated over [s]",
+              std::string("0.02"))
       .option("t-offset", "S", "offset added to the estimate's stamps [s]", std::string("0"))
       .option("delta", "M", "RPE segment length [m]", std::string("10"))
       .option("length", "M", "ground-truth path length [m] (default: from GT.tum)");
   eval::EvaluationOptions options;
   try {
     if (!p.parse(args)) return 0;
-    options.association.max_difference_ns = secondsToNs(p.getDouble("t-max-diff", 0.0, 1e3));
+    options.association.max_gap_ns = secondsToNs(p.getDouble("max-gt-gap", 0.0, 1e3));
     options.association.estimate_offset_ns = secondsToNs(p.getDouble("t-offset", -1e9, 1e9));
     options.rpe_delta_m = p.getDouble("delta", 1e-6, 1e9);
     if (p.has("length")) options.path_length_m = p.getDouble("length", 1e-9, 1e12);
@@ -73,16 +77,23 @@ int runEval(const std::vector<std::string>& args) {
   const eval::Trajectory est = eval::readTum(est_path, eval::NonFiniteValues::kAccept);
   if (est.empty()) throw std::runtime_error(est_path + ": no pose in the file");
 
-  const eval::ConfigurationMetrics m = eval::evaluateConfiguration(p.get("name"), gt, est, options);
+  eval::ConfigurationMetrics m;
+  eval::Association a;
+  try {
+    m = eval::evaluateConfiguration(p.get("name"), gt, est, options);
+    a = eval::associate(gt, est, options.association);
+  } catch (const std::invalid_argument& e) {  // a stamp without ground truth: name both files
+    throw std::runtime_error(est_path + " against " + gt_path + ": " + e.what());
+  }
   const double length = options.path_length_m.value_or(eval::pathLength(gt));
-  const eval::Association a = eval::associate(gt, est, options.association);
 
   std::printf("ground truth  %s  (%zu poses, %.3f m)\n", gt_path.c_str(), gt.size(), length);
-  std::printf("estimate      %s  (%zu poses, %zu associated, max |dt| %.3f ms)\n",
-              est_path.c_str(),
-              est.size(),
-              a.estimate.size(),
-              nsToSeconds(a.max_abs_difference_ns) * 1e3);
+  std::printf(
+      "estimate      %s  (%zu poses; ground truth interpolated at each stamp, "
+      "longest interval %.3f ms)\n",
+      est_path.c_str(),
+      est.size(),
+      nsToSeconds(a.largest_gap_ns) * 1e3);
   std::printf("status        %s%s%s\n",
               m.failed ? "failed" : "ok",
               m.failed ? ": " : "",
@@ -92,7 +103,7 @@ int runEval(const std::vector<std::string>& args) {
   std::snprintf(
       label[0], sizeof label[0], "RPE %g m, consecutive, pairs from EST [m]", options.rpe_delta_m);
   std::snprintf(
-      label[1], sizeof label[1], "RPE %g m, all pairs, pairs from GT [m]", options.rpe_delta_m);
+      label[1], sizeof label[1], "RPE %g m, all pairs, pairs from EST [m]", options.rpe_delta_m);
   printStats(label[0], m.rpe10, "pairs");
   printStats(label[1], m.rpe10_all_pairs, "pairs");
   std::printf("%-44s%s\n", "final drift", value(m.drift_cm_per_m, "cm/m").c_str());

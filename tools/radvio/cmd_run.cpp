@@ -34,7 +34,9 @@ int runRun(const std::vector<std::string>& args) {
   ArgParser p("radvio run",
               "Fly a scenario (physics, controller, IMU, camera, radar on one clock) and feed the\n"
               "same sensor stream to every estimator configuration. Writes DIR/<scenario>/:\n"
-              "groundtruth.tum, <config>.tum (poses at the estimator's output stamps),\n"
+              "groundtruth.tum (at groundtruth_rate_hz), <config>.tum (poses at the estimator's\n"
+              "output stamps), groundtruth_at_stamps/<config>.tum (ground truth interpolated at\n"
+              "exactly those stamps, what the metrics compare against),\n"
               "metrics.json (status, APE, RPE@10 m, drift, ms per image / radar scan, length,\n"
               "duration, real-time factor), <config>_updates.csv, <config>_extrinsics.csv,\n"
               "extrinsics_truth.csv and figures/. A configuration that throws is a failed result.");

@@ -2,7 +2,7 @@
 //
 // A configuration fails, in this order of checks, when
 //   1. the estimator reported itself diverged;
-//   2. it produced no pose, or no pose within the association tolerance of a ground-truth stamp;
+//   2. it produced no pose (or stamps that do not increase strictly);
 //   3. any estimated pose is not finite (NaN or ±inf);
 //   4. the estimate stops early: the associated stamps span < min_time_coverage of the ground
 //      truth's time span;

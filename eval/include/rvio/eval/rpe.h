@@ -6,14 +6,16 @@
 // Any rigid alignment cancels, but an orientation error at a segment's start leaks into the
 // translation error (1° over 10 m ≈ 17 cm).
 //
-// Pairs (i, j):
+// Pairs (i, j), evo's filters.filter_pairs_by_path on the poses given (metrics.RPE: the estimate
+// unless --pairs_from_reference; tolerance tol = D·delta_tolerance, evo --delta_tol default 0.1):
 // - consecutive (evo default): walk the poses summing step lengths ‖pₖ − pₖ₋₁‖; every time the sum
 //   reaches ≥ D record k and reset the sum to 0; pairs are successive recorded indices. The first
 //   ~D metres before the first boundary and the trailing remainder are not covered. No tolerance.
-// - all pairs (evo --all_pairs): for every i, the j > i whose cumulative distance dⱼ − dᵢ is
-// nearest
-//   to D (the first on a tie), kept if |dⱼ − dᵢ − D| ≤ D·delta_tolerance (±1 m for 10 m).
-// The distances come from the estimate (evo default) or the reference (evo --pairs_from_reference).
+// - all pairs (evo --all_pairs): with cumulative distances dₖ = Σ_{m≤k}‖pₘ − pₘ₋₁‖, for every i
+//   the j > i minimising |dⱼ − dᵢ − D| (the first on a tie, numpy argmin), kept if that minimum is
+//   ≤ tol (±1 m for 10 m).
+// Distances come from the estimate (kEstimate, evo's default for both variants, what metrics.json
+// reports) or the reference (kReference, evo --pairs_from_reference).
 #pragma once
 
 #include <utility>

@@ -1,7 +1,11 @@
 // Writing a run folder (DIR/<scenario>/): what `radvio run` produces, in the formats that
 // tools/plot_run.py and `radvio table` read (README, "Run folder and figures").
 //
-//   groundtruth.tum, <config>.tum                     TUM trajectories
+//   groundtruth.tum                                   TUM, the ground truth as recorded (the
+//                                                     simulator's groundtruth_rate_hz)
+//   <config>.tum                                      TUM, the estimate at its output stamps
+//   groundtruth_at_stamps/<config>.tum                TUM, the ground truth at exactly those
+//                                                     stamps (association.h), what is scored
 //   <config>_updates.csv   t,radar_points,doppler_inliers,speed     one row per radar update
 //   <config>_extrinsics.csv, extrinsics_truth.csv     t,px,py,pz,qx,qy,qz,qw   (p_BR_B, q_BR)
 //   <config>_extrinsic_error.csv   t,rotation_error_deg,translation_error_m   (when the truth is known)
@@ -52,9 +56,12 @@ struct RunOutput {
   std::map<std::string, int64_t> faults;  ///< what a fault injector did (metrics.json "faults")
 };
 
+/// Subfolder of a run folder holding the ground truth at each configuration's output stamps.
+inline constexpr const char* kGroundTruthAtStampsDir = "groundtruth_at_stamps";
+
 /// Writes every file of the run into `dir` (created), scores each configuration against the
 /// ground truth and writes metrics.json; returns the metrics. Throws std::runtime_error naming a
-/// file that cannot be written.
+/// file that cannot be written, std::invalid_argument for an estimate stamp without ground truth.
 RunMetrics writeRunFolder(const std::string& dir,
                           const RunOutput& run,
                           EvaluationOptions options = {});

@@ -16,10 +16,19 @@
 // injector did to the stream (rvio/sim/faults.h). Both optional: absent in older files.
 //   {stats} = { "rmse", "mean", "median", "std", "min", "max", "sse", "count" }
 //
+// Every key above is written; the reader (runMetricsFromJson) rejects a file that lacks one of
+// status, ape_m, rpe10_m, rpe10_all_pairs_m, drift_cm_per_m, return_to_start_cm_per_m,
+// ms_per_image, ms_per_radar_scan (per configuration) or scenario, length_m, duration_s,
+// real_time_factor, configurations, so a table is never scored from a silently missing value.
+// An explicit null is "cannot be computed" (RPE on a path under 20 m, ms_per_image of a
+// configuration without camera).
+//
+// All metrics compare each estimated pose with the ground truth at its stamp (association.h).
 // ape_m, rpe10_m, rpe10_all_pairs_m are RMSEs: APE after origin alignment; RPE over 10 m,
-// consecutive segments with pairs from the estimate (evo's default); all pairs with pairs from the
-// reference. A failed configuration keeps whatever metrics could still be computed (for diagnosis);
-// the results table shows × for it regardless.
+// consecutive segments and all pairs, both with pairs from the estimate (evo's default for both:
+// `-d 10 -u m` and `-d 10 -u m --all_pairs`, without --pairs_from_reference; rpe.h). A failed
+// configuration keeps whatever metrics could still be computed (for diagnosis); the results table
+// shows × for it regardless.
 #pragma once
 
 #include <cstdint>
@@ -68,7 +77,8 @@ struct EvaluationOptions {
 
 /// Scores `estimate` against `reference` (the whole ground truth). Never throws for a bad estimate:
 /// it is classified as failed (see failure.h). Throws std::invalid_argument if the reference is
-/// empty or not increasing in time.
+/// empty or not increasing in time, or an estimate stamp has no ground truth (outside it or in a
+/// gap longer than options.association.max_gap_ns, association.h).
 ConfigurationMetrics evaluateConfiguration(const std::string& name,
                                            const Trajectory& reference,
                                            const Trajectory& estimate,
