@@ -2,6 +2,7 @@
 // two side-by-side estimators, a stationary rig staying still, configuration from YAML.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <opencv2/core.hpp>
 
 #include "rvio/estimator/estimator.h"
@@ -116,6 +117,32 @@ TEST(Estimator, RadarWithoutHandlerIsCountedAndBadScansRejected) {
   est.addImu(still(secondsToNs(0.6)));
   EXPECT_EQ(seen, secondsToNs(0.56));
   EXPECT_EQ(est.health().radar_processed, 1);
+}
+
+TEST(Estimator, IndefiniteCovarianceWithPositiveDiagonalIsRepaired) {
+  EstimatorConfig cfg = smallConfig();
+  cfg.max_measurement_latency_s = 0.1;
+  Estimator est(cfg);
+  for (int k = 0; k <= 100; ++k) est.addImu(still(secondsToNs(0.005 * k)));
+  // An update that leaves the x and y velocity "correlated" at 1.5: the diagonal stays positive,
+  // the 2x2 block's eigenvalues are σ²(1 ± 1.5), one of them negative.
+  est.setRadarHandler([](Filter& f, const ImuBuffer&, const rvio::RadarScan&, Health&) {
+    MatX& P = f.state().P;
+    const int v = StateLayout::kVel;
+    const double cross = 1.5 * std::sqrt(P(v, v) * P(v + 1, v + 1));
+    P(v, v + 1) = P(v + 1, v) = cross;
+    return true;
+  });
+  rvio::RadarScan scan;
+  scan.t_ns = secondsToNs(0.45);
+  scan.points.push_back({Vec3(3, 0, 0), -0.1, 10.0});
+  EXPECT_TRUE(est.addRadar(scan));
+  est.addImu(still(secondsToNs(0.5)));
+  EXPECT_EQ(est.health().non_pd_repairs, 1);
+  EXPECT_FALSE(est.health().diverged);
+  ASSERT_TRUE(est.latest());
+  const Eigen::SelfAdjointEigenSolver<MatX> es(est.latest()->covariance);
+  EXPECT_GE(es.eigenvalues().minCoeff(), -1e-12 * est.latest()->covariance.diagonal().maxCoeff());
 }
 
 TEST(Estimator, DivergenceSetsTheFlagAndOutputsStayFinite) {

@@ -59,7 +59,7 @@ TEST(VisionFeatureManagement, PatchRefreshRule) {
 
 TEST(VisionFeatureManagement, MedianInverseDistanceWithFallback) {
   std::vector<DepthVote> v = {{0.2, 0.1, true}, {0.5, 0.1, true}, {0.25, 0.2, true}};
-  EXPECT_DOUBLE_EQ(initialInverseDistance(v), 0.5);  // 3 votes are not enough
+  EXPECT_DOUBLE_EQ(initialInverseDistance(v), 0.1);  // 3 votes are not enough: the 10 m fallback
   v.push_back({0.1, 0.05, true});
   EXPECT_DOUBLE_EQ(initialInverseDistance(v), 0.225);  // median of 0.1 0.2 0.25 0.5
   v.push_back({0.3, 0.5, true});                       // too uncertain

@@ -14,7 +14,7 @@
 namespace rvio::estimator::radar {
 namespace {
 
-constexpr double kWallX = 6.0;  // the wall x = 6 m faces the rig (the default start is 2 m)
+constexpr double kWallX = 6.0;  // the wall x = 6 m faces the rig (the default start, without radar, is 10 m)
 
 OdometryConfig rigConfig(const std::string& name) {
   OdometryConfig c = OdometryConfig::preset(name);
@@ -97,7 +97,7 @@ TEST(VoxelDepthInit, RadvioStartsNewFeaturesAtTheRadarDistance) {
   std::printf("median relative error of the initial feature distance: radvio %.3f, vio %.3f\n",
               median(radvio), median(vio));
   EXPECT_LT(median(radvio), 0.1);
-  EXPECT_GT(median(vio), 0.4);  // the default start, 2 m, is far from the wall
+  EXPECT_GT(median(vio), 0.4);  // the default start, 10 m, is far from the wall
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "rvio/estimator/estimator.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <limits>
 #include <opencv2/core.hpp>
@@ -235,6 +236,20 @@ void Estimator::Impl::diverge(const std::string& reason) {
   }
 }
 
+namespace {
+
+/// P ⪰ 0 up to round-off: the pivoted LDLᵀ's D ≥ −1e-12 · max diag(P). A negative diagonal entry
+/// is the obvious case, but a P can lose definiteness with its diagonal still positive (e.g. a
+/// correlation above 1 after an update); the heading's exact-zero variance must still pass.
+bool positiveSemiDefinite(const MatX& P) {
+  if (P.diagonal().minCoeff() < 0.0) return false;
+  const Eigen::LDLT<MatX> ldlt(P);
+  if (ldlt.info() != Eigen::Success) return false;
+  return ldlt.vectorD().minCoeff() >= -1e-12 * P.diagonal().maxCoeff();
+}
+
+}  // namespace
+
 bool Estimator::Impl::guard() {
   FilterState& s = filter.state();
   if (!finiteState(s)) {
@@ -254,7 +269,7 @@ bool Estimator::Impl::guard() {
     diverge("covariance above health.max_covariance");
     return false;
   }
-  if (s.P.diagonal().minCoeff() < 0.0) {
+  if (!positiveSemiDefinite(s.P)) {
     // Numerical loss of positive semi-definiteness: clamp the negative eigenvalues.
     Eigen::SelfAdjointEigenSolver<MatX> es(s.P);
     const VecX ev = es.eigenvalues().cwiseMax(0.0);

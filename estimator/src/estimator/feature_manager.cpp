@@ -115,12 +115,12 @@ FeatureManagementCounts manageFeatures(FilterState& x, std::vector<FeatureTrack>
     if (slot == n) break;
     const Vec3 mu = camera.unproject(c.pixel);
     double rho = median_rho;
-    double var_scale = 1.0;
+    double var_factor = cfg.init_inv_distance_var_factor;
     if (depth_initializer) {
       if (const std::optional<DepthPrior> prior = depth_initializer(x, mu)) {
         if (prior->distance_m > 0.0 && std::isfinite(prior->distance_m)) {
           rho = 1.0 / prior->distance_m;
-          var_scale = prior->variance_scale;
+          var_factor = prior->inv_distance_var_factor;
         }
       }
     }
@@ -130,7 +130,7 @@ FeatureManagementCounts manageFeatures(FilterState& x, std::vector<FeatureTrack>
     f.bearing = Bearing::fromVector(mu);
     f.inv_distance = rho;
     x.resetFeatureCovariance(slot, cfg.init_bearing_var,
-                             var_scale * cfg.init_inv_distance_var_factor * rho * rho);
+                             var_factor * rho * rho);
     FeatureTrack& t = tracks[slot];
     t = FeatureTrack();
     t.id = next_id++;

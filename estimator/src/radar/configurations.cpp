@@ -64,7 +64,7 @@ void attachRadarFusion(Estimator& estimator,
         [fusion, camera](const FilterState& x, const Vec3& bearing_C) -> std::optional<DepthPrior> {
           const std::optional<double> d = fusion->featureDistance(x, bearing_C, camera);
           if (!d) return std::nullopt;
-          return DepthPrior{*d, 1.0};  // RadVIO's featureCovScaleFactor 1.0
+          return DepthPrior{*d, fusion->config().voxel_depth_inv_distance_var_factor};
         });
   }
 }

@@ -50,6 +50,8 @@ void readRadarFusionConfig(config::MapReader& r, RadarFusionConfig& c) {
   }
   r.optional("estimate_extrinsics", c.estimate_extrinsics);
   r.optional("voxel_depth_init", c.voxel_depth_init);
+  r.optional("voxel_depth_inv_distance_var_factor", c.voxel_depth_inv_distance_var_factor,
+             positive());
   r.optional("velocity_chi2_gate", c.velocity_chi2_gate, nonNegative());
   r.optional("voxel_prune_stride_m", c.prune_stride_m, nonNegative());
 

@@ -21,10 +21,11 @@
 namespace rvio::estimator {
 
 /// An external depth prior for a new feature (e.g. RadVIO's radar voxel map): the distance d
-/// along the bearing, in m, and a factor on the default inverse-distance variance.
+/// along the bearing, in m, and its own inverse-distance variance Var(ρ) = factor · ρ² (a measured
+/// distance is far surer than the fallback's 4 ρ², so it must not inherit that).
 struct DepthPrior {
-  double distance_m = 2.0;
-  double variance_scale = 1.0;
+  double distance_m = 10.0;
+  double inv_distance_var_factor = 0.5;
 };
 /// Given the state and the new feature's unit bearing in C, an optional depth prior.
 using DepthInitializer = std::function<std::optional<DepthPrior>(const FilterState&, const Vec3&)>;

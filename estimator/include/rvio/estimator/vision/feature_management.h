@@ -53,7 +53,7 @@ struct DepthVote {
 };
 
 struct DepthInitOptions {
-  double fallback_inverse_distance = 0.5;  ///< 1 / initDepth (2 m)
+  double fallback_inverse_distance = 0.1;  ///< 1 / init_distance_m (10 m, see EstimatorConfig)
   double max_relative_sigma = 0.3;         ///< votes need sigma_d / d below this
   int min_votes = 4;                       ///< more than 3 votes, else the fallback
 };
