@@ -67,6 +67,6 @@ sensors:
   imu: {rate_hz: 200}
 expected:
   rio: {status: failed}
-  vio: {status: ok, ape_max_m: 30, rpe10_max_m: 4, drift_max_cm_per_m: 5}
-  radvio: {status: ok, ape_max_m: 30, rpe10_max_m: 4, drift_max_cm_per_m: 5}
-  rrxio: {status: ok, ape_max_m: 40, rpe10_max_m: 5, drift_max_cm_per_m: 6}
+  vio: {status: ok, ape_max_m: 32, rpe10_max_m: 2.2, drift_max_cm_per_m: 4.2}
+  radvio: {status: ok, ape_max_m: 34, rpe10_max_m: 2.2, drift_max_cm_per_m: 4.2}
+  rrxio: {status: ok, ape_max_m: 32, rpe10_max_m: 2.3, drift_max_cm_per_m: 3.6}

@@ -73,7 +73,7 @@ trajectory:
 sensors:
   imu: {rate_hz: 200}
 expected:
-  rio: {status: ok, ape_max_m: 8, rpe10_max_m: 3, drift_max_cm_per_m: 8}
-  vio: {status: ok, ape_max_m: 8, rpe10_max_m: 3, drift_max_cm_per_m: 8}
-  radvio: {status: ok, ape_max_m: 5, rpe10_max_m: 2, drift_max_cm_per_m: 5}
-  rrxio: {status: ok, ape_max_m: 8, rpe10_max_m: 3, drift_max_cm_per_m: 8}
+  rio: {status: ok, ape_max_m: 2.5, rpe10_max_m: 0.35, drift_max_cm_per_m: 2.2}
+  vio: {status: ok, ape_max_m: 1, rpe10_max_m: 0.4, drift_max_cm_per_m: 0.7}
+  radvio: {status: ok, ape_max_m: 0.65, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.5}
+  rrxio: {status: ok, ape_max_m: 0.45, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.4}

@@ -90,7 +90,7 @@ sensors:
       sky: 0
       onboard_light: {enabled: true}
 expected:
-  rio: {status: ok, ape_max_m: 6, rpe10_max_m: 2, drift_max_cm_per_m: 6}
-  vio: {status: ok, ape_max_m: 15, rpe10_max_m: 5, drift_max_cm_per_m: 15}
-  radvio: {status: ok, ape_max_m: 5, rpe10_max_m: 2, drift_max_cm_per_m: 5}
-  rrxio: {status: ok, ape_max_m: 8, rpe10_max_m: 3, drift_max_cm_per_m: 8}
+  rio: {status: ok, ape_max_m: 2, rpe10_max_m: 0.3, drift_max_cm_per_m: 1.3}
+  vio: {status: ok, ape_max_m: 0.8, rpe10_max_m: 0.35, drift_max_cm_per_m: 0.5}
+  radvio: {status: ok, ape_max_m: 1.1, rpe10_max_m: 0.27, drift_max_cm_per_m: 0.9}
+  rrxio: {status: ok, ape_max_m: 0.6, rpe10_max_m: 0.21, drift_max_cm_per_m: 0.45}

@@ -86,7 +86,7 @@ sensors:
       sky: 0
       onboard_light: {enabled: false}
 expected:
-  rio: {status: ok, ape_max_m: 6, rpe10_max_m: 2, drift_max_cm_per_m: 6}
+  rio: {status: ok, ape_max_m: 1, rpe10_max_m: 0.26, drift_max_cm_per_m: 0.75}
   vio: {status: failed}
-  radvio: {status: ok, ape_max_m: 6, rpe10_max_m: 2, drift_max_cm_per_m: 6}
+  radvio: {status: ok, ape_max_m: 1, rpe10_max_m: 0.26, drift_max_cm_per_m: 0.75}
   rrxio: {status: failed}

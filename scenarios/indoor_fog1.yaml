@@ -33,7 +33,7 @@ sensors:
     fog: {visibility_m: 1.5}
 expected:
   drift_variant: return_to_start
-  rio: {status: ok, ape_max_m: 3, rpe10_max_m: 2, return_to_start_max_cm_per_m: 8}
+  rio: {status: ok, ape_max_m: 0.6, rpe10_max_m: 0.42, return_to_start_max_cm_per_m: 1.1}
   vio: {status: failed}
-  radvio: {status: ok, ape_max_m: 3, rpe10_max_m: 2, return_to_start_max_cm_per_m: 8}
+  radvio: {status: ok, ape_max_m: 0.6, rpe10_max_m: 0.42, return_to_start_max_cm_per_m: 1.1}
   rrxio: {status: failed}

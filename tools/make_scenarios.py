@@ -81,32 +81,35 @@ def expected(**configs):
 # ~1.75x of its measured APE / RPE / drift (runs are deterministic; the margin is for estimator
 # changes that are not regressions); one that failed must still fail. The paper's outcome for the
 # sequence (SPEC §4, the paper's table at full length) is in a `# paper:` comment on each line,
-# so the gap is visible. After an estimator change that moves these (an improvement, or a change
+# so the gap is visible. The paper's failure modes that the cuts reproduce are held this way:
+# vio fails in indoor_dark2_short (lost) and both fog cuts, rio in field2_short. Two are not:
+# rio survives field1_short's 27 s (the full field1 loses it at 55 s, held by the slow test), and
+# rrxio works indoors (the simulated indoor radar is cleaner than the real one; see the README). After an estimator change that moves these (an improvement, or a change
 # accepted as one): `tools/make_scenarios.py --measured RUN_DIR` prints this table from the
 # metrics.json files of `radvio suite scenarios/short/*.yaml --out RUN_DIR`; paste it, rerun.
-# Measured on main 7bc6474 (APE m, RPE@10 m m, drift cm/m, return-to-start for fog; None: failed).
+# Measured on main ce3fc67 (APE m, RPE@10 m m, drift cm/m, return-to-start for fog; None: failed;
+# indoor_dark2 vio ends 29 cm/m off, "lost" since failure check 6).
 SHORT_MEASURED = {
-    "forest1": dict(rio=(5.31, 2.59, 5.39), vio=(16.3, 5.16, 20.6),
-                    radvio=(6.84, 2.74, 9.04), rrxio=(5.48, 2.68, 3.85)),
-    "forest2": dict(rio=(1.07, 1.35, 7.58), vio=(10.4, 5.81, 32.8),
-                    radvio=(4.11, 3.84, 8.52), rrxio=(4.21, 3.95, 17.3)),
-    "forest3": dict(rio=(7.24, 1.67, 16.3), vio=(19.1, 5.73, 34.6),
-                    radvio=(9.24, 3.57, 17.5), rrxio=(4.04, 2.76, 10.9)),
-    "forest4": dict(rio=(1.91, 2.09, 4.44), vio=(1.03, 0.595, 1.17),
-                    radvio=(2.15, 2.98, 2.27), rrxio=(3.18, 2.59, 4.29)),
-    # indoor_dark1: measured on main 7431cf9 with the dark camera at 10 ms / 12 dB.
-    "indoor_dark1": dict(rio=(0.360, 0.167, 1.36), vio=(0.457, 0.341, 0.44),
-                         radvio=(0.301, 0.124, 1.02), rrxio=(0.276, 0.118, 0.88)),
-    "indoor_dark2": dict(rio=(2.99, 1.67, 9.19), vio=(5.03, 3.62, 29.3),
-                         radvio=(2.99, 1.67, 9.19), rrxio=(0.565, 0.507, 5.7)),
-    "indoor_fog1": dict(rio=(2.74, 0.505, 0.398), vio=None,
-                        radvio=(2.74, 0.505, 0.398), rrxio=(3.82, 1.69, 0.745)),
-    "indoor_fog2": dict(rio=(2.48, 0.493, 0.234), vio=None,
-                        radvio=(2.48, 0.493, 0.234), rrxio=(2.86, 1.34, 0.238)),
-    "field1": dict(rio=(11.1, 3.99, 1.53), vio=(26.0, 4.25, 31.7),
-                   radvio=(25.8, 4.11, 29.7), rrxio=(21.5, 3.15, 24.9)),
-    "field2": dict(rio=None, vio=(10.5, 2.40, 6.54),
-                   radvio=(42.4, 7.99, 49.1), rrxio=(10.9, 2.58, 8.63)),
+    "forest1": dict(rio=(0.395, 0.213, 0.898), vio=(0.482, 0.177, 0.945),
+                    radvio=(0.209, 0.105, 0.692), rrxio=(0.177, 0.0954, 0.597)),
+    "forest2": dict(rio=(0.359, 0.153, 0.97), vio=(0.562, 0.261, 1.16),
+                    radvio=(0.0808, 0.0606, 0.23), rrxio=(0.134, 0.0978, 0.256)),
+    "forest3": dict(rio=(0.311, 0.136, 0.585), vio=(0.535, 0.315, 0.812),
+                    radvio=(0.202, 0.0994, 0.258), rrxio=(0.164, 0.09, 0.332)),
+    "forest4": dict(rio=(0.27, 0.115, 0.688), vio=(0.46, 0.287, 0.841),
+                    radvio=(0.0888, 0.0555, 0.243), rrxio=(0.0866, 0.0748, 0.212)),
+    "indoor_dark1": dict(rio=(0.36, 0.167, 1.36), vio=(0.457, 0.341, 0.444),
+                         radvio=(0.301, 0.124, 1.02), rrxio=(0.276, 0.118, 0.882)),
+    "indoor_dark2": dict(rio=(0.237, 0.142, 0.673), vio=None,
+                         radvio=(0.237, 0.142, 0.673), rrxio=(0.296, 0.107, 0.963)),
+    "indoor_fog1": dict(rio=(0.247, 0.257, 0.368), vio=None,
+                        radvio=(0.247, 0.257, 0.368), rrxio=(0.309, 0.136, 0.613)),
+    "indoor_fog2": dict(rio=(0.205, 0.156, 0.238), vio=None,
+                        radvio=(0.205, 0.156, 0.238), rrxio=(0.203, 0.125, 0.272)),
+    "field1": dict(rio=(11.1, 3.99, 1.53), vio=(1.42, 0.594, 0.919),
+                   radvio=(2.92, 1.1, 1.28), rrxio=(1.15, 0.529, 0.382)),
+    "field2": dict(rio=None, vio=(10.5, 2.4, 6.54),
+                   radvio=(11.8, 4.98, 1.48), rrxio=(10.9, 2.58, 8.63)),
 }
 
 # The paper's table (full-length sequences): APE m, RPE@10 m m, drift cm/m; None: ×; "-" where
@@ -135,7 +138,7 @@ PAPER = {
 }
 
 SHORT_MARGIN = 1.75
-SHORT_FLOORS = (0.5, 0.3, 1.0)  # smallest bounds (APE m, RPE m, drift cm/m)
+SHORT_FLOORS = (0.3, 0.15, 0.5)  # smallest bounds (APE m, RPE m, drift cm/m)
 
 
 def round_up(x):
@@ -190,10 +193,13 @@ def main():
     short_header = ("Short version of %s for the ctest scenario tests (label scenario): same scene "
                     "and conditions, %s.")
 
-    forest_expect = expected(rio=ok % (8, 3, 8), vio=ok % (8, 3, 8), radvio=ok % (5, 2, 5),
-                             rrxio=ok % (8, 3, 8))
-    forest1_expect = expected(rio=ok % (8, 3, 1), vio=ok % (8, 3, 1), radvio=ok % (5, 2, 1),
-                              rrxio=ok % (8, 3, 8))
+    # The full scenarios' bounds (held by the slow Paper tests) are ~1.75x the suite run at
+    # ce3fc67 (forest rio 0.61-1.33 / 0.16-0.18 / 0.24-1.19, vio 0.41-0.54 / 0.16-0.22 / 0.25-0.35,
+    # radvio 0.26-0.35 / 0.062-0.080 / 0.14-0.28, rrxio 0.17-0.24 / 0.069-0.083 / 0.10-0.21).
+    forest_expect = expected(rio=ok % (2.5, 0.35, 2.2), vio=ok % (1.0, 0.4, 0.7),
+                             radvio=ok % (0.65, 0.15, 0.5), rrxio=ok % (0.45, 0.15, 0.4))
+    forest1_expect = expected(rio=ok % (2.5, 0.35, 1), vio=ok % (1.0, 0.4, 0.7),
+                              radvio=ok % (0.65, 0.15, 0.5), rrxio=ok % (0.45, 0.15, 0.4))
     # forest: the lane x²/a² + y²/b² = 1 is kept free of trunks; S-turns inside the 4 m lane
     forests = [("forest1", 20.0, 11.0, 1.9, 4.0, 1, 0.0),
                ("forest2", 17.0, 11.5, 2.0, 4.5, 2, 0.7),
@@ -224,12 +230,16 @@ def main():
     indoor_scene = "  type: indoor\n  seed: %d\n  params: {}"
     darks = [("indoor_dark1", "Indoor corridors and rooms with the lights off and the onboard "
               "light on.", 1, ring, 2.25, "true",
-              expected(rio=ok % (6, 2, 6), vio=ok % (15, 5, 15), radvio=ok % (5, 2, 5),
-                       rrxio=ok % (8, 3, 8))),
+              # measured at ce3fc67: 1.10 / 0.17 / 0.74, 0.43 / 0.19 / 0.27, 0.61 / 0.15 / 0.51,
+              # 0.32 / 0.12 / 0.25
+              expected(rio=ok % (2, 0.3, 1.3), vio=ok % (0.8, 0.35, 0.5),
+                       radvio=ok % (1.1, 0.27, 0.9), rrxio=ok % (0.6, 0.21, 0.45))),
              ("indoor_dark2", "Indoor corridors and rooms in complete darkness.", 2, ring[::-1],
               2.15, "false",
-              expected(rio=ok % (6, 2, 6), vio="status: failed", radvio=ok % (6, 2, 6),
-                       rrxio="status: failed"))]
+              # measured at ce3fc67: rio = radvio 0.56 / 0.15 / 0.41, rrxio 0.57 / 0.12 / 0.50
+              # (paper: fails; see the README on the indoor radar)
+              expected(rio=ok % (1.0, 0.26, 0.75), vio="status: failed",
+                       radvio=ok % (1.0, 0.26, 0.75), rrxio="status: failed"))]
     for name, header, seed, rooms, laps, light, expect in darks:
         write(out, name, header, indoor_scene % seed, room_ring(rooms, 7.0, 6.0, 1.3, laps), 2.0,
               dark % light, expect)
@@ -238,7 +248,8 @@ def main():
               short_expected(name))
 
     fog = ("sensors:\n  imu: {rate_hz: 200}\n  camera:\n    fog: {visibility_m: 1.5}\n")
-    loop = "status: ok, ape_max_m: 3, rpe10_max_m: 2, return_to_start_max_cm_per_m: 8"
+    # measured at ce3fc67: rio = radvio 0.34 / 0.24 / 0.38 (fog1), 0.30 / 0.21 / 0.63 (fog2)
+    loop = "status: ok, ape_max_m: 0.6, rpe10_max_m: 0.42, return_to_start_max_cm_per_m: 1.1"
     fog_expect = expected(drift_variant="return_to_start", rio=loop, vio="status: failed",
                           radvio=loop, rrxio="status: failed")
     ring3 = [(0, 0), (1, 0), (2, 0), (2, 1), (1, 1), (0, 1)]
@@ -256,8 +267,10 @@ def main():
               "back to the start"), scene, room_ring(ring2[::direction], cx, cy, 1.4, 1), 1.5,
               fog, short_expected(name))
 
-    field_expect = expected(rio="status: failed", vio=ok % (30, 4, 5), radvio=ok % (30, 4, 5),
-                            rrxio=ok % (40, 5, 6))
+    # measured at ce3fc67 (field1 / field2): vio 17.6 / 0.82 / 2.30, 11.0 / 1.22 / 1.30; radvio
+    # 19.4 / 0.94 / 2.41, 11.3 / 1.11 / 1.32; rrxio 17.6 / 0.89 / 2.05, 10.1 / 1.29 / 1.13
+    field_expect = expected(rio="status: failed", vio=ok % (32, 2.2, 4.2),
+                            radvio=ok % (34, 2.2, 4.2), rrxio=ok % (32, 2.3, 3.6))
     fields = [("field1", "Open field of low reflectivity and few objects: two laps of ~1260 m "
                "reaching 11.4 m/s, far beyond the radar's ±4 m/s Doppler limit.", 1, 120.0, 80.0,
                5.0, 1, 11.4),

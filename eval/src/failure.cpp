@@ -65,6 +65,15 @@ std::optional<std::string> divergenceReason(const Trajectory& reference,
                     nsToSeconds(aligned_estimate[i].t_ns));
     }
   }
+  const double final_error = (aligned_estimate.back().p_IB_I - reference.back().p_IB_I).norm();
+  const double final_bound =
+      std::max(bounds.min_final_error_m, bounds.max_final_drift_fraction * path_length_m);
+  if (final_error > final_bound) {
+    return format("lost: final position error %.1f m > bound %.1f m (%.0f cm/m of the path)",
+                  final_error,
+                  final_bound,
+                  100.0 * bounds.max_final_drift_fraction);
+  }
   return std::nullopt;
 }
 

@@ -27,6 +27,6 @@ sensors:
   imu: {rate_hz: 200}
 expected:
   rio: {status: ok, ape_max_m: 20, rpe10_max_m: 7, drift_max_cm_per_m: 2.7}  # measured 11.1 / 3.99 / 1.53; paper: fails
-  vio: {status: ok, ape_max_m: 46, rpe10_max_m: 7.5, drift_max_cm_per_m: 56}  # measured 26 / 4.25 / 31.7; paper: works, APE 3.931 RPE 0.34 drift 0.242
-  radvio: {status: ok, ape_max_m: 46, rpe10_max_m: 7.2, drift_max_cm_per_m: 52}  # measured 25.8 / 4.11 / 29.7; paper: works, APE 1.834 RPE 0.291 drift 0.097
-  rrxio: {status: ok, ape_max_m: 38, rpe10_max_m: 5.6, drift_max_cm_per_m: 44}  # measured 21.5 / 3.15 / 24.9; paper: works, APE 3.751 RPE 0.312 drift 0.209
+  vio: {status: ok, ape_max_m: 2.5, rpe10_max_m: 1.1, drift_max_cm_per_m: 1.7}  # measured 1.42 / 0.594 / 0.919; paper: works, APE 3.931 RPE 0.34 drift 0.242
+  radvio: {status: ok, ape_max_m: 5.2, rpe10_max_m: 2, drift_max_cm_per_m: 2.3}  # measured 2.92 / 1.1 / 1.28; paper: works, APE 1.834 RPE 0.291 drift 0.097
+  rrxio: {status: ok, ape_max_m: 2.1, rpe10_max_m: 0.93, drift_max_cm_per_m: 0.67}  # measured 1.15 / 0.529 / 0.382; paper: works, APE 3.751 RPE 0.312 drift 0.209

@@ -28,5 +28,5 @@ sensors:
 expected:
   rio: {status: failed}  # measured: fails; paper: fails
   vio: {status: ok, ape_max_m: 19, rpe10_max_m: 4.2, drift_max_cm_per_m: 12}  # measured 10.5 / 2.4 / 6.54; paper: works, APE 1.754 RPE 0.259 drift 0.061
-  radvio: {status: ok, ape_max_m: 75, rpe10_max_m: 14, drift_max_cm_per_m: 86}  # measured 42.4 / 7.99 / 49.1; paper: works, APE 1.859 RPE 0.221 drift 0.08
+  radvio: {status: ok, ape_max_m: 21, rpe10_max_m: 8.8, drift_max_cm_per_m: 2.6}  # measured 11.8 / 4.98 / 1.48; paper: works, APE 1.859 RPE 0.221 drift 0.08
   rrxio: {status: ok, ape_max_m: 20, rpe10_max_m: 4.6, drift_max_cm_per_m: 16}  # measured 10.9 / 2.58 / 8.63; paper: works, APE 1.423 RPE 0.245 drift 0.037

@@ -32,7 +32,7 @@ trajectory:
 sensors:
   imu: {rate_hz: 200}
 expected:
-  rio: {status: ok, ape_max_m: 9.3, rpe10_max_m: 4.6, drift_max_cm_per_m: 9.5}  # measured 5.31 / 2.59 / 5.39; paper: works, APE 2.311 RPE 0.128 drift 0.506
-  vio: {status: ok, ape_max_m: 29, rpe10_max_m: 9.1, drift_max_cm_per_m: 37}  # measured 16.3 / 5.16 / 20.6; paper: works, APE 0.722 RPE 0.214 drift 0.312
-  radvio: {status: ok, ape_max_m: 12, rpe10_max_m: 4.8, drift_max_cm_per_m: 16}  # measured 6.84 / 2.74 / 9.04; paper: works, APE 0.744 RPE 0.068 drift 0.311
-  rrxio: {status: ok, ape_max_m: 9.6, rpe10_max_m: 4.7, drift_max_cm_per_m: 6.8}  # measured 5.48 / 2.68 / 3.85; paper: works, APE 1.335 RPE 0.105 drift 0.187
+  rio: {status: ok, ape_max_m: 0.7, rpe10_max_m: 0.38, drift_max_cm_per_m: 1.6}  # measured 0.395 / 0.213 / 0.898; paper: works, APE 2.311 RPE 0.128 drift 0.506
+  vio: {status: ok, ape_max_m: 0.85, rpe10_max_m: 0.31, drift_max_cm_per_m: 1.7}  # measured 0.482 / 0.177 / 0.945; paper: works, APE 0.722 RPE 0.214 drift 0.312
+  radvio: {status: ok, ape_max_m: 0.37, rpe10_max_m: 0.19, drift_max_cm_per_m: 1.3}  # measured 0.209 / 0.105 / 0.692; paper: works, APE 0.744 RPE 0.068 drift 0.311
+  rrxio: {status: ok, ape_max_m: 0.31, rpe10_max_m: 0.17, drift_max_cm_per_m: 1.1}  # measured 0.177 / 0.0954 / 0.597; paper: works, APE 1.335 RPE 0.105 drift 0.187

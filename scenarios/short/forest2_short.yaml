@@ -32,7 +32,7 @@ trajectory:
 sensors:
   imu: {rate_hz: 200}
 expected:
-  rio: {status: ok, ape_max_m: 1.9, rpe10_max_m: 2.4, drift_max_cm_per_m: 14}  # measured 1.07 / 1.35 / 7.58; paper: works, APE 3.298 RPE 0.193 drift 1.03
-  vio: {status: ok, ape_max_m: 19, rpe10_max_m: 11, drift_max_cm_per_m: 58}  # measured 10.4 / 5.81 / 32.8; paper: works, APE 0.861 RPE 0.161 drift 0.277
-  radvio: {status: ok, ape_max_m: 7.2, rpe10_max_m: 6.8, drift_max_cm_per_m: 15}  # measured 4.11 / 3.84 / 8.52; paper: works, APE 0.631 RPE 0.089 drift 0.224
-  rrxio: {status: ok, ape_max_m: 7.4, rpe10_max_m: 7, drift_max_cm_per_m: 31}  # measured 4.21 / 3.95 / 17.3; paper: works, APE 0.7 RPE 0.151 drift 0.256
+  rio: {status: ok, ape_max_m: 0.63, rpe10_max_m: 0.27, drift_max_cm_per_m: 1.7}  # measured 0.359 / 0.153 / 0.97; paper: works, APE 3.298 RPE 0.193 drift 1.03
+  vio: {status: ok, ape_max_m: 0.99, rpe10_max_m: 0.46, drift_max_cm_per_m: 2.1}  # measured 0.562 / 0.261 / 1.16; paper: works, APE 0.861 RPE 0.161 drift 0.277
+  radvio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.5}  # measured 0.0808 / 0.0606 / 0.23; paper: works, APE 0.631 RPE 0.089 drift 0.224
+  rrxio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.18, drift_max_cm_per_m: 0.5}  # measured 0.134 / 0.0978 / 0.256; paper: works, APE 0.7 RPE 0.151 drift 0.256

@@ -32,7 +32,7 @@ trajectory:
 sensors:
   imu: {rate_hz: 200}
 expected:
-  rio: {status: ok, ape_max_m: 13, rpe10_max_m: 3, drift_max_cm_per_m: 29}  # measured 7.24 / 1.67 / 16.3; paper: works, APE 2.727 RPE 0.178 drift 0.64
-  vio: {status: ok, ape_max_m: 34, rpe10_max_m: 11, drift_max_cm_per_m: 61}  # measured 19.1 / 5.73 / 34.6; paper: works, APE 1.923 RPE 0.513 drift 0.847
-  radvio: {status: ok, ape_max_m: 17, rpe10_max_m: 6.3, drift_max_cm_per_m: 31}  # measured 9.24 / 3.57 / 17.5; paper: works, APE 1.378 RPE 0.08 drift 0.566
-  rrxio: {status: ok, ape_max_m: 7.1, rpe10_max_m: 4.9, drift_max_cm_per_m: 20}  # measured 4.04 / 2.76 / 10.9; paper: works, APE 2.186 RPE 0.079 drift 0.9
+  rio: {status: ok, ape_max_m: 0.55, rpe10_max_m: 0.24, drift_max_cm_per_m: 1.1}  # measured 0.311 / 0.136 / 0.585; paper: works, APE 2.727 RPE 0.178 drift 0.64
+  vio: {status: ok, ape_max_m: 0.94, rpe10_max_m: 0.56, drift_max_cm_per_m: 1.5}  # measured 0.535 / 0.315 / 0.812; paper: works, APE 1.923 RPE 0.513 drift 0.847
+  radvio: {status: ok, ape_max_m: 0.36, rpe10_max_m: 0.18, drift_max_cm_per_m: 0.5}  # measured 0.202 / 0.0994 / 0.258; paper: works, APE 1.378 RPE 0.08 drift 0.566
+  rrxio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.16, drift_max_cm_per_m: 0.59}  # measured 0.164 / 0.09 / 0.332; paper: works, APE 2.186 RPE 0.079 drift 0.9

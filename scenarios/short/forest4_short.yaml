@@ -32,7 +32,7 @@ trajectory:
 sensors:
   imu: {rate_hz: 200}
 expected:
-  rio: {status: ok, ape_max_m: 3.4, rpe10_max_m: 3.7, drift_max_cm_per_m: 7.8}  # measured 1.91 / 2.09 / 4.44; paper: works, APE 2.618 RPE 0.201 drift 0.891
-  vio: {status: ok, ape_max_m: 1.9, rpe10_max_m: 1.1, drift_max_cm_per_m: 2.1}  # measured 1.03 / 0.595 / 1.17; paper: works, APE 1.844 RPE 0.457 drift 0.415
-  radvio: {status: ok, ape_max_m: 3.8, rpe10_max_m: 5.3, drift_max_cm_per_m: 4}  # measured 2.15 / 2.98 / 2.27; paper: works, APE 1.568 RPE 0.135 drift 0.434
-  rrxio: {status: ok, ape_max_m: 5.6, rpe10_max_m: 4.6, drift_max_cm_per_m: 7.6}  # measured 3.18 / 2.59 / 4.29; paper: works, APE 3.622 RPE 0.118 drift 0.921
+  rio: {status: ok, ape_max_m: 0.48, rpe10_max_m: 0.21, drift_max_cm_per_m: 1.3}  # measured 0.27 / 0.115 / 0.688; paper: works, APE 2.618 RPE 0.201 drift 0.891
+  vio: {status: ok, ape_max_m: 0.81, rpe10_max_m: 0.51, drift_max_cm_per_m: 1.5}  # measured 0.46 / 0.287 / 0.841; paper: works, APE 1.844 RPE 0.457 drift 0.415
+  radvio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.5}  # measured 0.0888 / 0.0555 / 0.243; paper: works, APE 1.568 RPE 0.135 drift 0.434
+  rrxio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.5}  # measured 0.0866 / 0.0748 / 0.212; paper: works, APE 3.622 RPE 0.118 drift 0.921

@@ -40,7 +40,7 @@ sensors:
       sky: 0
       onboard_light: {enabled: false}
 expected:
-  rio: {status: ok, ape_max_m: 5.3, rpe10_max_m: 3, drift_max_cm_per_m: 17}  # measured 2.99 / 1.67 / 9.19; paper: works, APE 0.423 RPE 0.056 drift 0.212
-  vio: {status: ok, ape_max_m: 8.9, rpe10_max_m: 6.4, drift_max_cm_per_m: 52}  # measured 5.03 / 3.62 / 29.3; paper: fails
-  radvio: {status: ok, ape_max_m: 5.3, rpe10_max_m: 3, drift_max_cm_per_m: 17}  # measured 2.99 / 1.67 / 9.19; paper: works, APE 0.497 RPE 0.049 drift 0.339
-  rrxio: {status: ok, ape_max_m: 0.99, rpe10_max_m: 0.89, drift_max_cm_per_m: 10}  # measured 0.565 / 0.507 / 5.7; paper: fails
+  rio: {status: ok, ape_max_m: 0.42, rpe10_max_m: 0.25, drift_max_cm_per_m: 1.2}  # measured 0.237 / 0.142 / 0.673; paper: works, APE 0.423 RPE 0.056 drift 0.212
+  vio: {status: failed}  # measured: fails; paper: fails
+  radvio: {status: ok, ape_max_m: 0.42, rpe10_max_m: 0.25, drift_max_cm_per_m: 1.2}  # measured 0.237 / 0.142 / 0.673; paper: works, APE 0.497 RPE 0.049 drift 0.339
+  rrxio: {status: ok, ape_max_m: 0.52, rpe10_max_m: 0.19, drift_max_cm_per_m: 1.7}  # measured 0.296 / 0.107 / 0.963; paper: fails

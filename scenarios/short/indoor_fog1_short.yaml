@@ -29,7 +29,7 @@ sensors:
     fog: {visibility_m: 1.5}
 expected:
   drift_variant: return_to_start
-  rio: {status: ok, ape_max_m: 4.8, rpe10_max_m: 0.89, return_to_start_max_cm_per_m: 1}  # measured 2.74 / 0.505 / 0.398; paper: works, APE - RPE - drift 0.276
+  rio: {status: ok, ape_max_m: 0.44, rpe10_max_m: 0.45, return_to_start_max_cm_per_m: 0.65}  # measured 0.247 / 0.257 / 0.368; paper: works, APE - RPE - drift 0.276
   vio: {status: failed}  # measured: fails; paper: fails
-  radvio: {status: ok, ape_max_m: 4.8, rpe10_max_m: 0.89, return_to_start_max_cm_per_m: 1}  # measured 2.74 / 0.505 / 0.398; paper: works, APE - RPE - drift 0.37
-  rrxio: {status: ok, ape_max_m: 6.7, rpe10_max_m: 3, return_to_start_max_cm_per_m: 1.4}  # measured 3.82 / 1.69 / 0.745; paper: fails
+  radvio: {status: ok, ape_max_m: 0.44, rpe10_max_m: 0.45, return_to_start_max_cm_per_m: 0.65}  # measured 0.247 / 0.257 / 0.368; paper: works, APE - RPE - drift 0.37
+  rrxio: {status: ok, ape_max_m: 0.55, rpe10_max_m: 0.24, return_to_start_max_cm_per_m: 1.1}  # measured 0.309 / 0.136 / 0.613; paper: fails

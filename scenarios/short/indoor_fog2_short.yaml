@@ -29,7 +29,7 @@ sensors:
     fog: {visibility_m: 1.5}
 expected:
   drift_variant: return_to_start
-  rio: {status: ok, ape_max_m: 4.4, rpe10_max_m: 0.87, return_to_start_max_cm_per_m: 1}  # measured 2.48 / 0.493 / 0.234; paper: works, APE - RPE - drift 0.309
+  rio: {status: ok, ape_max_m: 0.36, rpe10_max_m: 0.28, return_to_start_max_cm_per_m: 0.5}  # measured 0.205 / 0.156 / 0.238; paper: works, APE - RPE - drift 0.309
   vio: {status: failed}  # measured: fails; paper: fails
-  radvio: {status: ok, ape_max_m: 4.4, rpe10_max_m: 0.87, return_to_start_max_cm_per_m: 1}  # measured 2.48 / 0.493 / 0.234; paper: works, APE - RPE - drift 0.394
-  rrxio: {status: ok, ape_max_m: 5.1, rpe10_max_m: 2.4, return_to_start_max_cm_per_m: 1}  # measured 2.86 / 1.34 / 0.238; paper: fails
+  radvio: {status: ok, ape_max_m: 0.36, rpe10_max_m: 0.28, return_to_start_max_cm_per_m: 0.5}  # measured 0.205 / 0.156 / 0.238; paper: works, APE - RPE - drift 0.394
+  rrxio: {status: ok, ape_max_m: 0.36, rpe10_max_m: 0.22, return_to_start_max_cm_per_m: 0.5}  # measured 0.203 / 0.125 / 0.272; paper: fails

@@ -375,16 +375,26 @@ TEST(Failure, EstimatorFlagNanDivergenceAndShortCoverage) {
   EXPECT_NE(n.failure_reason.find("t=50.000 s"), std::string::npos) << n.failure_reason;
   EXPECT_FALSE(n.ape_m);
 
-  // bound = max(10 m, 0.5·100 m) = 50 m: 49 m off is drift, 51 m off is divergence
+  // bound = max(10 m, 0.5·100 m) = 50 m: 49 m off half way is drift, 51 m off is divergence
   Trajectory off = ref;
-  off.back().p_IB_I.y() = 49.0;
+  off[50].p_IB_I.y() = 49.0;
   EXPECT_FALSE(evaluateConfiguration("x", ref, off).failed);
-  off.back().p_IB_I.y() = 51.0;
+  off[50].p_IB_I.y() = 51.0;
   const ConfigurationMetrics d = evaluateConfiguration("x", ref, off);
   EXPECT_TRUE(d.failed);
   EXPECT_NE(d.failure_reason.find("position error 51.0 m > bound 50.0 m"), std::string::npos)
       << d.failure_reason;
   EXPECT_TRUE(d.ape_m);  // kept for diagnosis
+
+  // lost track: the end 15 cm/m of the 100 m path off, max(2 m, 15 m) = 15 m
+  Trajectory lost = ref;
+  lost.back().p_IB_I.y() = 14.9;
+  EXPECT_FALSE(evaluateConfiguration("x", ref, lost).failed);
+  lost.back().p_IB_I.y() = 15.1;
+  const ConfigurationMetrics l = evaluateConfiguration("x", ref, lost);
+  EXPECT_NE(l.failure_reason.find("lost: final position error 15.1 m > bound 15.0 m"),
+            std::string::npos)
+      << l.failure_reason;
 
   // 10 Hz at 10 m/s; a 30 m jump: over the 0.5 s window ‖(5, 0, 30)‖ / 0.5 s = 60.8 m/s > 50 m/s
   // while the error (30 m) is in bounds

@@ -11,7 +11,12 @@
 //      or the estimated speed exceeds max_speed_mps (default 50 m/s, four times the fastest
 //      scenario), which catches a blow-up before the position error grows. The speed is the mean
 //      over ≥ speed_window_s (0.5 s) so that a filter update's position step at a high output rate
-//      (0.2 m in 2.5 ms is 80 m/s) is not mistaken for divergence.
+//      (0.2 m in 2.5 ms is 80 m/s) is not mistaken for divergence;
+//   6. it lost track: the final position error (origin-aligned) exceeds
+//        max(min_final_error_m, max_final_drift_fraction × L)  (default max(2 m, 0.15·L)),
+//      i.e. a final drift above 15 cm/m. Check 5's L/2 lets slow IMU-only dead reckoning pass as
+//      "ok" (vio in total darkness ends 29 cm/m off on indoor_dark2_short, inside 0.5·L); every
+//      working configuration of the suite ends below 9 cm/m (the paper's worst is 1.03 cm/m).
 #pragma once
 
 #include <optional>
@@ -27,12 +32,14 @@ struct DivergenceBounds {
   double max_speed_mps = 50.0;
   double speed_window_s = 0.5;
   double min_time_coverage = 0.9;
+  double min_final_error_m = 2.0;
+  double max_final_drift_fraction = 0.15;
 };
 
 /// "t=12.300 s: x" naming the first non-finite pose, or nullopt.
 std::optional<std::string> findNonFinitePose(const Trajectory& trajectory);
 
-/// Checks 4 and 5 on associated trajectories (the estimate origin-aligned); the reason or nullopt.
+/// Checks 4 to 6 on associated trajectories (the estimate origin-aligned); the reason or nullopt.
 /// `reference_span_s` is the time span of the whole ground truth, `path_length_m` its length.
 std::optional<std::string> divergenceReason(const Trajectory& reference,
                                             const Trajectory& aligned_estimate,
