@@ -65,8 +65,10 @@ trajectory:
     - [120.00, -0.00, 5.00]
 sensors:
   imu: {rate_hz: 200}
+# the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
+estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   rio: {status: failed}
-  vio: {status: ok, ape_max_m: 32, rpe10_max_m: 2.2, drift_max_cm_per_m: 4.2}
-  radvio: {status: ok, ape_max_m: 34, rpe10_max_m: 2.2, drift_max_cm_per_m: 4.2}
-  rrxio: {status: ok, ape_max_m: 32, rpe10_max_m: 2.3, drift_max_cm_per_m: 3.6}
+  vio: {status: ok, ape_max_m: 31, rpe10_max_m: 2.2, drift_max_cm_per_m: 4.1}
+  radvio: {status: ok, ape_max_m: 36, rpe10_max_m: 1.9, drift_max_cm_per_m: 4.4}
+  rrxio: {status: ok, ape_max_m: 32, rpe10_max_m: 1.8, drift_max_cm_per_m: 3.8}

@@ -61,8 +61,10 @@ trajectory:
     - [13.84, 9.51, 2.00]
 sensors:
   imu: {rate_hz: 200}
+# the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
+estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
-  rio: {status: ok, ape_max_m: 2.5, rpe10_max_m: 0.35, drift_max_cm_per_m: 2.2}
-  vio: {status: ok, ape_max_m: 1, rpe10_max_m: 0.4, drift_max_cm_per_m: 0.7}
-  radvio: {status: ok, ape_max_m: 0.65, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.5}
-  rrxio: {status: ok, ape_max_m: 0.45, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.4}
+  rio: {status: ok, ape_max_m: 2.4, rpe10_max_m: 0.33, drift_max_cm_per_m: 2.1}
+  vio: {status: ok, ape_max_m: 0.95, rpe10_max_m: 0.39, drift_max_cm_per_m: 0.61}
+  radvio: {status: ok, ape_max_m: 0.5, rpe10_max_m: 0.14, drift_max_cm_per_m: 0.31}
+  rrxio: {status: ok, ape_max_m: 1.15, rpe10_max_m: 0.17, drift_max_cm_per_m: 1}

@@ -89,8 +89,10 @@ sensors:
       scene_lights: false
       sky: 0
       onboard_light: {enabled: true}
+# the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
+estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
-  rio: {status: ok, ape_max_m: 2, rpe10_max_m: 0.3, drift_max_cm_per_m: 1.3}
-  vio: {status: ok, ape_max_m: 0.8, rpe10_max_m: 0.35, drift_max_cm_per_m: 0.5}
+  rio: {status: ok, ape_max_m: 1.9, rpe10_max_m: 0.3, drift_max_cm_per_m: 1.3}
+  vio: {status: ok, ape_max_m: 0.76, rpe10_max_m: 0.34, drift_max_cm_per_m: 0.47}
   radvio: {status: ok, ape_max_m: 1.1, rpe10_max_m: 0.27, drift_max_cm_per_m: 0.9}
-  rrxio: {status: ok, ape_max_m: 0.6, rpe10_max_m: 0.21, drift_max_cm_per_m: 0.45}
+  rrxio: {status: ok, ape_max_m: 2, rpe10_max_m: 0.19, drift_max_cm_per_m: 1.45}

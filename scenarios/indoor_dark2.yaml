@@ -85,6 +85,8 @@ sensors:
       scene_lights: false
       sky: 0
       onboard_light: {enabled: false}
+# the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
+estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   rio: {status: ok, ape_max_m: 1, rpe10_max_m: 0.26, drift_max_cm_per_m: 0.75}
   vio: {status: failed}

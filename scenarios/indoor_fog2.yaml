@@ -31,6 +31,8 @@ sensors:
   imu: {rate_hz: 200}
   camera:
     fog: {visibility_m: 1.5}
+# the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
+estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   drift_variant: return_to_start
   rio: {status: ok, ape_max_m: 0.6, rpe10_max_m: 0.42, return_to_start_max_cm_per_m: 1.1}

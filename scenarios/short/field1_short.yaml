@@ -25,8 +25,10 @@ trajectory:
     - [-60.00, 69.28, 4.13]
 sensors:
   imu: {rate_hz: 200}
+# the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
+estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
-  rio: {status: ok, ape_max_m: 20, rpe10_max_m: 7, drift_max_cm_per_m: 2.7}  # measured 11.1 / 3.99 / 1.53; paper: fails
+  rio: {status: ok, ape_max_m: 20, rpe10_max_m: 7.1, drift_max_cm_per_m: 2.6}  # measured 11.1 / 4.05 / 1.45; paper: fails
   vio: {status: ok, ape_max_m: 2.5, rpe10_max_m: 1.1, drift_max_cm_per_m: 1.7}  # measured 1.42 / 0.594 / 0.919; paper: works, APE 3.931 RPE 0.34 drift 0.242
-  radvio: {status: ok, ape_max_m: 5.2, rpe10_max_m: 2, drift_max_cm_per_m: 2.3}  # measured 2.92 / 1.1 / 1.28; paper: works, APE 1.834 RPE 0.291 drift 0.097
-  rrxio: {status: ok, ape_max_m: 2.1, rpe10_max_m: 0.93, drift_max_cm_per_m: 0.67}  # measured 1.15 / 0.529 / 0.382; paper: works, APE 3.751 RPE 0.312 drift 0.209
+  radvio: {status: ok, ape_max_m: 4, rpe10_max_m: 2.4, drift_max_cm_per_m: 1.8}  # measured 2.27 / 1.33 / 1.02; paper: works, APE 1.834 RPE 0.291 drift 0.097
+  rrxio: {status: ok, ape_max_m: 1.9, rpe10_max_m: 0.74, drift_max_cm_per_m: 0.54}  # measured 1.07 / 0.418 / 0.306; paper: works, APE 3.751 RPE 0.312 drift 0.209

@@ -25,8 +25,10 @@ trajectory:
     - [-65.00, -60.62, 4.87]
 sensors:
   imu: {rate_hz: 200}
+# the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
+estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   rio: {status: failed}  # measured: fails; paper: fails
   vio: {status: ok, ape_max_m: 19, rpe10_max_m: 4.2, drift_max_cm_per_m: 12}  # measured 10.5 / 2.4 / 6.54; paper: works, APE 1.754 RPE 0.259 drift 0.061
-  radvio: {status: ok, ape_max_m: 21, rpe10_max_m: 8.8, drift_max_cm_per_m: 2.6}  # measured 11.8 / 4.98 / 1.48; paper: works, APE 1.859 RPE 0.221 drift 0.08
-  rrxio: {status: ok, ape_max_m: 20, rpe10_max_m: 4.6, drift_max_cm_per_m: 16}  # measured 10.9 / 2.58 / 8.63; paper: works, APE 1.423 RPE 0.245 drift 0.037
+  radvio: {status: ok, ape_max_m: 26, rpe10_max_m: 8.2, drift_max_cm_per_m: 4.8}  # measured 14.3 / 4.67 / 2.73; paper: works, APE 1.859 RPE 0.221 drift 0.08
+  rrxio: {status: ok, ape_max_m: 17, rpe10_max_m: 4.3, drift_max_cm_per_m: 11}  # measured 9.48 / 2.43 / 6.21; paper: works, APE 1.423 RPE 0.245 drift 0.037

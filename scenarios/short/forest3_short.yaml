@@ -31,8 +31,10 @@ trajectory:
     - [14.28, -7.48, 1.20]
 sensors:
   imu: {rate_hz: 200}
+# the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
+estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   rio: {status: ok, ape_max_m: 0.55, rpe10_max_m: 0.24, drift_max_cm_per_m: 1.1}  # measured 0.311 / 0.136 / 0.585; paper: works, APE 2.727 RPE 0.178 drift 0.64
   vio: {status: ok, ape_max_m: 0.94, rpe10_max_m: 0.56, drift_max_cm_per_m: 1.5}  # measured 0.535 / 0.315 / 0.812; paper: works, APE 1.923 RPE 0.513 drift 0.847
-  radvio: {status: ok, ape_max_m: 0.36, rpe10_max_m: 0.18, drift_max_cm_per_m: 0.5}  # measured 0.202 / 0.0994 / 0.258; paper: works, APE 1.378 RPE 0.08 drift 0.566
-  rrxio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.16, drift_max_cm_per_m: 0.59}  # measured 0.164 / 0.09 / 0.332; paper: works, APE 2.186 RPE 0.079 drift 0.9
+  radvio: {status: ok, ape_max_m: 0.39, rpe10_max_m: 0.18, drift_max_cm_per_m: 0.5}  # measured 0.218 / 0.102 / 0.272; paper: works, APE 1.378 RPE 0.08 drift 0.566
+  rrxio: {status: ok, ape_max_m: 0.45, rpe10_max_m: 0.17, drift_max_cm_per_m: 0.81}  # measured 0.256 / 0.0932 / 0.46; paper: works, APE 2.186 RPE 0.079 drift 0.9

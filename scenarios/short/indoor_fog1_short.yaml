@@ -27,9 +27,11 @@ sensors:
   imu: {rate_hz: 200}
   camera:
     fog: {visibility_m: 1.5}
+# the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
+estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   drift_variant: return_to_start
-  rio: {status: ok, ape_max_m: 0.44, rpe10_max_m: 0.45, return_to_start_max_cm_per_m: 0.65}  # measured 0.247 / 0.257 / 0.368; paper: works, APE - RPE - drift 0.276
+  rio: {status: ok, ape_max_m: 0.42, rpe10_max_m: 0.44, return_to_start_max_cm_per_m: 0.63}  # measured 0.239 / 0.248 / 0.356; paper: works, APE - RPE - drift 0.276
   vio: {status: failed}  # measured: fails; paper: fails
-  radvio: {status: ok, ape_max_m: 0.44, rpe10_max_m: 0.45, return_to_start_max_cm_per_m: 0.65}  # measured 0.247 / 0.257 / 0.368; paper: works, APE - RPE - drift 0.37
-  rrxio: {status: ok, ape_max_m: 0.55, rpe10_max_m: 0.24, return_to_start_max_cm_per_m: 1.1}  # measured 0.309 / 0.136 / 0.613; paper: fails
+  radvio: {status: ok, ape_max_m: 0.42, rpe10_max_m: 0.44, return_to_start_max_cm_per_m: 0.63}  # measured 0.239 / 0.248 / 0.356; paper: works, APE - RPE - drift 0.37
+  rrxio: {status: ok, ape_max_m: 1.3, rpe10_max_m: 0.5, return_to_start_max_cm_per_m: 3.2}  # measured 0.707 / 0.282 / 1.82; paper: fails

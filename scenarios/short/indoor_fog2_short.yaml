@@ -27,9 +27,11 @@ sensors:
   imu: {rate_hz: 200}
   camera:
     fog: {visibility_m: 1.5}
+# the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
+estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   drift_variant: return_to_start
-  rio: {status: ok, ape_max_m: 0.36, rpe10_max_m: 0.28, return_to_start_max_cm_per_m: 0.5}  # measured 0.205 / 0.156 / 0.238; paper: works, APE - RPE - drift 0.309
+  rio: {status: ok, ape_max_m: 0.38, rpe10_max_m: 0.28, return_to_start_max_cm_per_m: 0.5}  # measured 0.216 / 0.158 / 0.215; paper: works, APE - RPE - drift 0.309
   vio: {status: failed}  # measured: fails; paper: fails
-  radvio: {status: ok, ape_max_m: 0.36, rpe10_max_m: 0.28, return_to_start_max_cm_per_m: 0.5}  # measured 0.205 / 0.156 / 0.238; paper: works, APE - RPE - drift 0.394
-  rrxio: {status: ok, ape_max_m: 0.36, rpe10_max_m: 0.22, return_to_start_max_cm_per_m: 0.5}  # measured 0.203 / 0.125 / 0.272; paper: fails
+  radvio: {status: ok, ape_max_m: 0.38, rpe10_max_m: 0.28, return_to_start_max_cm_per_m: 0.5}  # measured 0.216 / 0.158 / 0.215; paper: works, APE - RPE - drift 0.394
+  rrxio: {status: ok, ape_max_m: 1.1, rpe10_max_m: 0.54, return_to_start_max_cm_per_m: 2.8}  # measured 0.628 / 0.307 / 1.6; paper: fails
