@@ -69,6 +69,6 @@ sensors:
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   rio: {status: failed}
-  vio: {status: ok, ape_max_m: 31, rpe10_max_m: 2.2, drift_max_cm_per_m: 4.1}
-  radvio: {status: ok, ape_max_m: 36, rpe10_max_m: 1.9, drift_max_cm_per_m: 4.4}
-  rrxio: {status: ok, ape_max_m: 32, rpe10_max_m: 1.8, drift_max_cm_per_m: 3.8}
+  vio: {status: ok, ape_max_m: 11.5, rpe10_max_m: 0.95, drift_max_cm_per_m: 1.75}
+  radvio: {status: ok, ape_max_m: 14.5, rpe10_max_m: 0.8, drift_max_cm_per_m: 2.3}
+  rrxio: {status: ok, ape_max_m: 12, rpe10_max_m: 0.72, drift_max_cm_per_m: 1.65}

@@ -115,10 +115,11 @@ SHORT_MEASURED = {
                         radvio=(0.239, 0.248, 0.356), rrxio=(0.707, 0.282, 1.82)),
     "indoor_fog2": dict(rio=(0.216, 0.158, 0.215), vio=None,
                         radvio=(0.216, 0.158, 0.215), rrxio=(0.628, 0.307, 1.6)),
-    "field1": dict(rio=(11.1, 4.05, 1.45), vio=(1.42, 0.594, 0.919),
-                   radvio=(2.27, 1.33, 1.02), rrxio=(1.07, 0.418, 0.306)),
-    "field2": dict(rio=None, vio=(10.5, 2.4, 6.54),
-                   radvio=(14.3, 4.67, 2.73), rrxio=(9.48, 2.43, 6.21)),
+    # field1/field2: re-measured with the multi-scale grass texture (grass_texture.h)
+    "field1": dict(rio=(11.1, 4.05, 1.45), vio=(2.64, 0.61, 0.671),
+                   radvio=(1.07, 0.695, 0.519), rrxio=(4.73, 2.06, 0.205)),
+    "field2": dict(rio=None, vio=(1.51, 0.66, 0.715),
+                   radvio=(1.35, 1.71, 0.236), rrxio=(2.01, 0.764, 0.588)),
 }
 
 # The paper's table (full-length sequences): APE m, RPE@10 m m, drift cm/m; None: ×; "-" where
@@ -277,10 +278,11 @@ def main():
               "back to the start"), scene, room_ring(ring2[::direction], cx, cy, 1.4, 1), 1.5,
               fog, short_expected(name))
 
-    # measured at fa47ee5 (field1 / field2): vio 17.6 / 0.82 / 2.30, 11.0 / 1.22 / 1.30; radvio
-    # 20.5 / 0.88 / 2.48, 11.0 / 1.05 / 1.32; rrxio 17.9 / 0.81 / 2.12, 13.4 / 1.02 / 1.76
-    field_expect = expected(rio="status: failed", vio=ok % (31, 2.2, 4.1),
-                            radvio=ok % (36, 1.9, 4.4), rrxio=ok % (32, 1.8, 3.8))
+    # measured with the grass texture (field1 / field2): vio 6.56 / 0.54 / 1.00, 4.19 / 0.46 /
+    # 0.57; radvio 8.27 / 0.46 / 1.29, 2.96 / 0.39 / 0.24; rrxio 6.94 / 0.41 / 0.94, 5.11 / 0.39 /
+    # 0.68 (before it, with MuJoCo's one-scale speckle: 17.6 / 0.82 / 2.30 for vio on field1)
+    field_expect = expected(rio="status: failed", vio=ok % (11.5, 0.95, 1.75),
+                            radvio=ok % (14.5, 0.8, 2.3), rrxio=ok % (12, 0.72, 1.65))
     fields = [("field1", "Open field of low reflectivity and few objects: two laps of ~1260 m "
                "reaching 11.4 m/s, far beyond the radar's ±4 m/s Doppler limit.", 1, 120.0, 80.0,
                5.0, 1, 11.4),

@@ -29,6 +29,6 @@ sensors:
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   rio: {status: failed}  # measured: fails; paper: fails
-  vio: {status: ok, ape_max_m: 19, rpe10_max_m: 4.2, drift_max_cm_per_m: 12}  # measured 10.5 / 2.4 / 6.54; paper: works, APE 1.754 RPE 0.259 drift 0.061
-  radvio: {status: ok, ape_max_m: 26, rpe10_max_m: 8.2, drift_max_cm_per_m: 4.8}  # measured 14.3 / 4.67 / 2.73; paper: works, APE 1.859 RPE 0.221 drift 0.08
-  rrxio: {status: ok, ape_max_m: 17, rpe10_max_m: 4.3, drift_max_cm_per_m: 11}  # measured 9.48 / 2.43 / 6.21; paper: works, APE 1.423 RPE 0.245 drift 0.037
+  vio: {status: ok, ape_max_m: 2.7, rpe10_max_m: 1.2, drift_max_cm_per_m: 1.3}  # measured 1.51 / 0.66 / 0.715; paper: works, APE 1.754 RPE 0.259 drift 0.061
+  radvio: {status: ok, ape_max_m: 2.4, rpe10_max_m: 3, drift_max_cm_per_m: 0.5}  # measured 1.35 / 1.71 / 0.236; paper: works, APE 1.859 RPE 0.221 drift 0.08
+  rrxio: {status: ok, ape_max_m: 3.6, rpe10_max_m: 1.4, drift_max_cm_per_m: 1.1}  # measured 2.01 / 0.764 / 0.588; paper: works, APE 1.423 RPE 0.245 drift 0.037

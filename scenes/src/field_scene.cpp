@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "generators.h"
+#include "rvio/scenes/grass_texture.h"
 #include "scene_xml_builder.h"
 
 namespace rvio::scenes {
@@ -20,9 +21,11 @@ SceneXml fieldScene(const SceneSpec& spec) {
   SceneRandom rng(spec.seed);
   SceneXmlBuilder b;
   b.sky(".40 .58 .85", ".85 .9 .95");
-  // grass: two greens with pale and dark blades, texels of ~3 cm
-  b.texturedMaterial("grass", "2d", "checker", ".30 .45 .18", ".26 .40 .15", ".62 .70 .35", 0.3,
-                     256, std::to_string(size / 7.5) + " " + std::to_string(size / 7.5));
+  // grass with tufts, stripes and soil at every scale (grass_texture.h): 1024 texels of 2 cm,
+  // a 20.48 m tile
+  const double repeat = size / 20.48;
+  b.proceduralMaterial("grass", grassTexture(spec.seed, 1024),
+                       std::to_string(repeat) + " " + std::to_string(repeat));
   b.texturedMaterial("hay", "cube", "flat", ".78 .68 .40", ".78 .68 .40", ".45 .38 .20", 0.3, 32,
                      "1 1");
   b.texturedMaterial("post", "cube", "flat", ".45 .35 .25", ".45 .35 .25", ".2 .15 .1", 0.3, 32,

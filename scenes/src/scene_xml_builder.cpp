@@ -24,6 +24,16 @@ void SceneXmlBuilder::texturedMaterial(const std::string& name, const std::strin
           << "\" specular=\"0.1\" shininess=\"0.1\"/>\n";
 }
 
+void SceneXmlBuilder::proceduralMaterial(const std::string& name, TextureImage image,
+                                         const std::string& texrepeat) {
+  image.name = name + "_tex";
+  assets_ << "<texture name=\"" << image.name << "\" type=\"2d\" builtin=\"flat\" rgb1=\"0.5 0.5 0.5\" "
+          << "width=\"" << image.width << "\" height=\"" << image.height << "\"/>\n"
+          << "<material name=\"" << name << "\" texture=\"" << image.name << "\" texrepeat=\""
+          << texrepeat << "\" texuniform=\"false\" specular=\"0.1\" shininess=\"0.1\"/>\n";
+  textures_.push_back(std::move(image));
+}
+
 void SceneXmlBuilder::plainMaterial(const std::string& name, const std::string& rgba) {
   assets_ << "<material name=\"" << name << "\" rgba=\"" << rgba << "\" specular=\"0.1\"/>\n";
 }
@@ -50,6 +60,7 @@ SceneXml SceneXmlBuilder::finish(double extent_m, const std::string& description
   xml.worldbody = world_.str();
   xml.extent_m = extent_m;
   xml.description = description;
+  xml.textures = textures_;
   return xml;
 }
 

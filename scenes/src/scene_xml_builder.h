@@ -35,6 +35,10 @@ class SceneXmlBuilder {
                         const std::string& builtin, const std::string& rgb1,
                         const std::string& rgb2, const std::string& mark, double random,
                         int size_px, const std::string& texrepeat, bool texuniform = false);
+  /// A procedural 2-D texture (declared as a flat builtin of its size, its texels carried in
+  /// SceneXml::textures) and a material using it, repeated `texrepeat` ("u v") over the geom.
+  void proceduralMaterial(const std::string& name, TextureImage image,
+                          const std::string& texrepeat);
   /// A plain material of one colour.
   void plainMaterial(const std::string& name, const std::string& rgba);
   /// A gradient sky (unlit; the renderer turns it off in the dark).
@@ -51,6 +55,7 @@ class SceneXmlBuilder {
 
  private:
   std::ostringstream assets_, world_;
+  std::vector<TextureImage> textures_;
   int lights_ = 0;
 };
 

@@ -58,6 +58,21 @@ MjModelPtr loadModelFromString(const std::string& xml, const std::string& name) 
   return model;
 }
 
+void applySceneTextures(const scenes::SceneXml& scene, mjModel* m) {
+  for (const scenes::TextureImage& t : scene.textures) {
+    const int id = mj_name2id(m, mjOBJ_TEXTURE, t.name.c_str());
+    if (id < 0) throw MujocoError("the world model lacks the scene's texture '" + t.name + "'");
+    const size_t bytes = static_cast<size_t>(t.width) * t.height * 3;
+    if (m->tex_width[id] != t.width || m->tex_height[id] != t.height || t.rgb.size() != bytes) {
+      throw MujocoError("texture '" + t.name + "': the scene's texels are " +
+                        std::to_string(t.width) + "x" + std::to_string(t.height) +
+                        ", the model's texture " + std::to_string(m->tex_width[id]) + "x" +
+                        std::to_string(m->tex_height[id]));
+    }
+    std::memcpy(m->tex_rgb + m->tex_adr[id], t.rgb.data(), bytes);
+  }
+}
+
 WorldModel::WorldModel(const scenes::SceneXml& scene, const QuadrotorParams& quad,
                        const SensorMounts& mounts, const WorldOptions& options)
     : xml_(assembleWorldXml(scene, quad, mounts, options)),
@@ -65,6 +80,7 @@ WorldModel::WorldModel(const scenes::SceneXml& scene, const QuadrotorParams& qua
       quad_(quad),
       mounts_(mounts),
       step_ns_(options.step_ns) {
+  applySceneTextures(scene, model_.get());
   const mjModel* m = model_.get();
   quad_body_ = mj_name2id(m, mjOBJ_BODY, "quad");
   imu_site_ = mj_name2id(m, mjOBJ_SITE, "imu");

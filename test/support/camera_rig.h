@@ -27,6 +27,7 @@ class CameraRig {
         "<body name=\"rig\" mocap=\"true\"><camera name=\"cam0\"/>" +
         sim::onboardLightXml(light_pos, light_dir) + "</body></worldbody></mujoco>";
     model_ = sim::loadModelFromString(xml, "rig.xml");
+    sim::applySceneTextures(scene, model_.get());
     data_ = sim::makeData(model_.get());
   }
   CameraRig(const CameraRig&) = delete;

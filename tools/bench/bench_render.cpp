@@ -80,9 +80,10 @@ int main(int argc, char** argv) {
     spec.type = c.scene;
     spec.seed = 1;
     if (!only.empty()) spec.params = params;
-    const rvio::sim::MjModelPtr model =
-        rvio::sim::loadModelFromString(rigXml(rvio::scenes::generateScene(spec)));
+    const rvio::scenes::SceneXml scene = rvio::scenes::generateScene(spec);
+    const rvio::sim::MjModelPtr model = rvio::sim::loadModelFromString(rigXml(scene));
     mjModel* m = model.get();
+    rvio::sim::applySceneTextures(scene, m);
     const rvio::sim::MjDataPtr data = rvio::sim::makeData(m);
     mjData* d = data.get();
     for (const int w : {720, 360}) {

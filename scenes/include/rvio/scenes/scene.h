@@ -8,6 +8,9 @@
 //  * Geom group 0..2 are world; group 3 is reserved for the quadrotor (hidden from the camera and
 //    excluded from radar rays).
 //  * Scene lights are named "scene_light_<k>" so scenarios can dim or switch them off.
+//  * `textures` holds procedural texel data (MuJoCo's builtins have one scale only): `assets`
+//    declares each as a 2-D texture of its name and size, and sim/ writes the texels over it
+//    after compiling the model, before any renderer uploads the textures.
 #pragma once
 
 #include <cstdint>
@@ -17,11 +20,19 @@
 
 namespace rvio::scenes {
 
+/// Texels of a procedural 2-D texture, row-major RGB, 3 bytes per texel (MuJoCo's tex_rgb).
+struct TextureImage {
+  std::string name;  ///< the <texture> element's name
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgb;
+};
+
 struct SceneXml {
   std::string assets;     ///< children of <asset>
   std::string worldbody;  ///< children of <worldbody>
   double extent_m = 50.0;  ///< characteristic size (MuJoCo scales znear/zfar by it)
   std::string description;  ///< one line, for logs and manifests
+  std::vector<TextureImage> textures;  ///< procedural texels of textures declared in `assets`
 };
 
 /// What a scenario asks for: a generator name, a seed and numeric parameters.

@@ -62,4 +62,9 @@ std::string assembleWorldXml(const scenes::SceneXml& scene, const QuadrotorParam
 /// Compiles MJCF text through the VFS; throws MujocoError with the parser's message.
 MjModelPtr loadModelFromString(const std::string& xml, const std::string& name = "world.xml");
 
+/// Writes the scene's procedural texels (SceneXml::textures) over the compiled model's textures of
+/// the same names; call before any renderer context uploads them. Throws MujocoError for a
+/// texture the model lacks or whose size differs.
+void applySceneTextures(const scenes::SceneXml& scene, mjModel* model);
+
 }  // namespace rvio::sim
