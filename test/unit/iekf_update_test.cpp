@@ -120,3 +120,33 @@ TEST(IekfUpdate, InvalidAndNonFiniteMeasurementsAreRejected) {
   EXPECT_EQ(iekfUpdate(x, MatX::Identity(1, 1), nan, {}).status, UpdateStatus::kNumericFailure);
   EXPECT_EQ(x.boxMinus(before).norm(), 0.0);
 }
+
+TEST(IekfUpdate, MeasurementOfMiddleColumnsOnlyEqualsTheDenseKalmanFilter) {
+  // H non-zero only in a block in the middle (as a photometric row on one feature's bearing):
+  // the update takes the P Hᵀ of those columns only and must equal the textbook dense KF.
+  const FilterState before = randomState(3, false, 9);
+  const int at = before.layout.bearing(1);
+  MatX H = MatX::Zero(2, before.layout.dim());
+  H.block<2, 2>(0, at) << 1.0, 0.2, -0.3, 0.8;
+  H(1, at + 2) = 0.5;  // and the feature's inverse distance
+  const Vec2 z(0.02, -0.01);
+  const MatX R = 1e-4 * MatX::Identity(2, 2);
+  // linear in the error state: r(x) = H (x ⊟ x₀) − z
+  auto h = [&](const FilterState& s, VecX& r, MatX& jac) {
+    r = H * s.boxMinus(before) - z;
+    jac = H;
+    return true;
+  };
+  const MatX S = H * before.P * H.transpose() + R;
+  const MatX K = before.P * H.transpose() * S.inverse();
+  const VecX dx = K * z;
+  const MatX p_kf = before.P - K * H * before.P;
+  FilterState x = before;
+  IekfOptions o;
+  o.chi2_threshold = 0.0;
+  const UpdateResult res = iekfUpdate(x, R, h, o);
+  ASSERT_EQ(res.status, UpdateStatus::kAccepted);
+  EXPECT_LT((res.delta - dx).norm(), 1e-9);
+  const MatX j = resetJacobian(before, res.delta);
+  EXPECT_LT((x.P - j * p_kf * j.transpose()).cwiseAbs().maxCoeff(), 1e-9);
+}

@@ -18,6 +18,22 @@ const char* toString(UpdateStatus s) {
 
 namespace {
 
+/// The smallest range of columns outside which H is exactly zero.
+struct ColumnSpan {
+  Eigen::Index first = 0, width = 0;
+};
+ColumnSpan columnSpan(const MatX& H) {
+  Eigen::Index first = -1, last = -1;
+  for (Eigen::Index c = 0; c < H.cols(); ++c) {
+    if ((H.col(c).array() != 0.0).any()) {
+      if (first < 0) first = c;
+      last = c;
+    }
+  }
+  if (first < 0) return {};
+  return {first, last - first + 1};
+}
+
 template <int N>
 void applyBlock(MatX& P, int at, const Eigen::Matrix<double, N, N>& j) {
   P.middleRows<N>(at) = (j * P.middleRows<N>(at)).eval();
@@ -73,14 +89,27 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
       result.status = UpdateStatus::kNumericFailure;
       return result;
     }
-    pht.noalias() = P * H.transpose();
-    MatX s = H * pht + R;
+    // H is often zero outside a few columns (a photometric row sees only its feature's bearing):
+    // P Hᵀ then only needs those columns of P, and H P Hᵀ only those rows of P Hᵀ.
+    const ColumnSpan span = columnSpan(H);
+    if (span.width == 0) {
+      pht.setZero(P.rows(), H.rows());
+    } else {
+      pht.noalias() = P.middleCols(span.first, span.width) *
+                      H.middleCols(span.first, span.width).transpose();
+    }
+    MatX s = R;
+    if (span.width > 0) {
+      s.noalias() += H.middleCols(span.first, span.width) * pht.middleRows(span.first, span.width);
+    }
     s_llt.compute(s);
     if (s_llt.info() != Eigen::Success) {
       result.status = UpdateStatus::kNumericFailure;
       return result;
     }
-    const VecX nu = r - H * e_i;
+    const VecX nu = span.width > 0 ? VecX(r - H.middleCols(span.first, span.width) *
+                                                    e_i.segment(span.first, span.width))
+                                    : r;
     result.mahalanobis2 = nu.dot(s_llt.solve(nu));
     const VecX e_next = -pht * s_llt.solve(nu);
     const double step = (e_next - e_i).norm();
