@@ -269,3 +269,45 @@ TEST(Estimator, ImagesBehindTheImuWithinTheLatencyAreProcessedInOrder) {
   EXPECT_EQ(out.back().t_ns, secondsToNs(0.75));
   EXPECT_EQ(out.back().source, EstimatorOutput::Source::kImage);
 }
+
+TEST(Estimator, AnImageIsBlackOnlyIfAllItsPixelsAreWithinOne) {
+  // The contrast check stops at the first row that shows max − min ≥ 2; it must still see a
+  // difference in the very last pixel and still call a ±1 image black.
+  EstimatorConfig cfg = smallConfig();
+  cfg.vision.enabled = false;
+  Estimator est(cfg);
+  for (int k = 0; k <= 200; ++k) est.addImu(still(secondsToNs(0.005 * k)));
+  cv::Mat flat(240, 320, CV_8UC1, cv::Scalar(100));
+  flat.at<uchar>(0, 0) = 101;
+  flat.at<uchar>(239, 319) = 99;  // range 2, but only with the last pixel
+  EXPECT_TRUE(est.addImage(rvio::Image{secondsToNs(0.8), flat.clone()}));
+  flat.at<uchar>(239, 319) = 100;  // range 1
+  EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.85), flat.clone()}));
+  EXPECT_EQ(est.health().images_black, 1);
+  EXPECT_EQ(est.health().images_processed, 1);
+}
+
+TEST(Estimator, AnImageWaitingForTheImuIsCopiedSoTheCallerMayReuseItsBuffer) {
+  // An image ahead of the IMU waits in the estimator; the caller then overwrites its buffer.
+  // The estimates must be those of a caller that left the buffer alone.
+  const EstimatorConfig cfg = smallConfig();
+  Estimator kept(cfg), reused(cfg);
+  for (Estimator* e : {&kept, &reused}) {
+    for (int k = 0; k <= 100; ++k) e->addImu(still(secondsToNs(0.005 * k)));  // to 0.5 s
+  }
+  const cv::Mat view = stillView(cfg);
+  cv::Mat buffer = view.clone();
+  EXPECT_TRUE(kept.addImage(rvio::Image{secondsToNs(0.52), view.clone()}));
+  EXPECT_TRUE(reused.addImage(rvio::Image{secondsToNs(0.52), buffer}));
+  EXPECT_EQ(reused.health().images_processed, 0);  // still waiting
+  buffer.setTo(cv::Scalar(0));
+  for (Estimator* e : {&kept, &reused}) {
+    for (int k = 101; k <= 120; ++k) e->addImu(still(secondsToNs(0.005 * k)));
+  }
+  EXPECT_EQ(reused.health().images_processed, 1);
+  EXPECT_EQ(reused.health().features_active, kept.health().features_active);
+  EXPECT_GT(reused.health().features_active, 5);
+  ASSERT_TRUE(reused.latest() && kept.latest());
+  EXPECT_EQ(reused.latest()->p_IB_I, kept.latest()->p_IB_I);
+  EXPECT_EQ(reused.latest()->covariance, kept.latest()->covariance);
+}

@@ -150,3 +150,81 @@ TEST(IekfUpdate, MeasurementOfMiddleColumnsOnlyEqualsTheDenseKalmanFilter) {
   const MatX j = resetJacobian(before, res.delta);
   EXPECT_LT((x.P - j * p_kf * j.transpose()).cwiseAbs().maxCoeff(), 1e-9);
 }
+
+namespace {
+
+/// Exactly equal means and covariances (same bits, not merely close).
+void expectIdentical(const FilterState& a, const FilterState& b) {
+  EXPECT_EQ(a.nav.p_IB_I, b.nav.p_IB_I);
+  EXPECT_EQ(a.nav.v_B, b.nav.v_B);
+  EXPECT_EQ(a.nav.q_IB.coeffs(), b.nav.q_IB.coeffs());
+  EXPECT_EQ(a.camera.q_BS.coeffs(), b.camera.q_BS.coeffs());
+  ASSERT_EQ(a.features.size(), b.features.size());
+  for (std::size_t i = 0; i < a.features.size(); ++i) {
+    EXPECT_EQ(a.features[i].bearing.quaternion().coeffs(), b.features[i].bearing.quaternion().coeffs());
+    EXPECT_EQ(a.features[i].inv_distance, b.features[i].inv_distance);
+  }
+  EXPECT_EQ(a.P, b.P);
+}
+
+}  // namespace
+
+TEST(IekfUpdate, IteratingOnTheMeasuredFeatureOnlyEqualsFullStateIterations) {
+  // A nonlinear measurement of one feature's bearing (its unit vector's x and y), far enough from
+  // the prior to need several iterations. With measured_feature the iterations move only that
+  // slot; the update, its iterations and what `accept` sees must be exactly the full-state ones.
+  const FilterState before = randomState(6, true, 21);
+  const int slot = 4;
+  const Vec2 z = before.features[slot].bearing.vector().head<2>() + Vec2(0.03, -0.02);
+  auto h = [&](const FilterState& s, VecX& r, MatX& H) {
+    const Bearing& mu = s.features[slot].bearing;
+    r = mu.vector().head<2>() - z;
+    H = MatX::Zero(2, s.layout.dim());
+    H.block<2, 2>(0, s.layout.bearing(slot)) = mu.derivative().topRows<2>();
+    return true;
+  };
+  std::vector<FilterState> seen;
+  IekfOptions o;
+  o.chi2_threshold = 0.0;
+  o.stop_norm = 1e-12;
+  o.accept = [&](const FilterState& c) {
+    seen.push_back(c);
+    return true;
+  };
+  FilterState full = before, one = before;
+  const UpdateResult res_full = iekfUpdate(full, 1e-6 * MatX::Identity(2, 2), h, o);
+  o.measured_feature = slot;
+  const UpdateResult res_one = iekfUpdate(one, 1e-6 * MatX::Identity(2, 2), h, o);
+  ASSERT_EQ(res_full.status, UpdateStatus::kAccepted);
+  ASSERT_EQ(res_one.status, UpdateStatus::kAccepted);
+  EXPECT_GE(res_full.iterations, 3);
+  EXPECT_EQ(res_one.iterations, res_full.iterations);
+  EXPECT_EQ(res_one.delta, res_full.delta);
+  EXPECT_EQ(res_one.mahalanobis2, res_full.mahalanobis2);
+  expectIdentical(one, full);
+  ASSERT_EQ(seen.size(), 2u);
+  expectIdentical(seen[1], seen[0]);  // accept gets the full x̂ ⊞ e either way (P is not set)
+  // and the update moved the other slots too (the correlations), so those were really applied
+  EXPECT_NE(one.features[1].inv_distance, before.features[1].inv_distance);
+}
+
+TEST(FilterState, SymmetrizeEqualsHalfTheSumOfPAndItsTranspose) {
+  FilterState x = randomState(4, true, 5);
+  x.P += 1e-3 * MatX::Random(x.P.rows(), x.P.cols());  // not symmetric
+  const MatX expected = 0.5 * (x.P + x.P.transpose());
+  x.symmetrize();
+  EXPECT_EQ(x.P, expected);  // exactly: the same 0.5 (a + b) per entry
+}
+
+TEST(FilterState, ApplyingEveryFeatureDeltaAndTheRestEqualsBoxPlus) {
+  const FilterState x = randomState(5, false, 8);
+  const VecX d = 0.1 * VecX::Random(x.layout.dim());
+  FilterState y = x;
+  for (int i = 0; i < x.layout.num_features; ++i) y.applyFeatureDelta(i, d);
+  const FilterState z = x.boxPlus(d);
+  for (int i = 0; i < x.layout.num_features; ++i) {
+    EXPECT_EQ(y.features[i].bearing.quaternion().coeffs(), z.features[i].bearing.quaternion().coeffs());
+    EXPECT_EQ(y.features[i].inv_distance, z.features[i].inv_distance);
+  }
+  EXPECT_EQ(y.features[3].inv_distance, x.features[3].inv_distance);  // slot 3 inactive: untouched
+}

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <limits>
 #include <opencv2/core.hpp>
 
@@ -18,6 +19,21 @@ bool finitePoints(const RadarScan& scan) {
     if (!p.p_R.allFinite() || !std::isfinite(p.v_r) || !std::isfinite(p.snr_db)) return false;
   }
   return true;
+}
+
+/// max − min ≥ 2 over the pixels (else the image counts as black), stopping at the first row that
+/// shows it: a normal image is decided in its first rows.
+bool hasContrast(const cv::Mat& gray) {
+  int lo = 255, hi = 0;
+  for (int y = 0; y < gray.rows; ++y) {
+    const uchar* row = gray.ptr<uchar>(y);
+    for (int x = 0; x < gray.cols; ++x) {
+      lo = std::min<int>(lo, row[x]);
+      hi = std::max<int>(hi, row[x]);
+    }
+    if (hi - lo >= 2) return true;
+  }
+  return false;
 }
 
 bool finiteState(const FilterState& s) {
@@ -115,16 +131,19 @@ bool Estimator::addImage(const Image& image) {
     ++m.health.before_init;
     return false;
   }
-  double lo = 0.0, hi = 0.0;
-  cv::minMaxLoc(image.gray, &lo, &hi);
-  if (hi - lo < 2.0) {
+  if (!hasContrast(image.gray)) {
     ++m.health.images_black;
     return false;
   }
   m.last_image_t = image.t_ns;
   if (m.health.diverged) return true;
-  m.images.push_back(Image{image.t_ns, image.gray.clone()});
+  // Shared, not copied: usually processed right away; one still queued after process() is
+  // copied, since the caller may reuse its buffer.
+  m.images.push_back(Image{image.t_ns, image.gray});
   m.process();
+  if (!m.images.empty() && m.images.back().gray.data == image.gray.data) {
+    m.images.back().gray = image.gray.clone();
+  }
   return true;
 }
 

@@ -30,12 +30,14 @@ void FilterState::applyDelta(const VecX& d) {
     radar.p_BS_B += d.segment<3>(layout.radarPos());
     radar.q_BS = rightPlus(radar.q_BS, d.segment<3>(layout.radarAtt()));
   }
-  for (int i = 0; i < layout.num_features; ++i) {
-    FeatureState& f = features[i];
-    if (!f.active) continue;
-    f.bearing = f.bearing.boxPlus(d.segment<2>(layout.bearing(i)));
-    f.inv_distance += d(layout.invDistance(i));
-  }
+  for (int i = 0; i < layout.num_features; ++i) applyFeatureDelta(i, d);
+}
+
+void FilterState::applyFeatureDelta(int i, const VecX& d) {
+  FeatureState& f = features[i];
+  if (!f.active) return;
+  f.bearing = f.bearing.boxPlus(d.segment<2>(layout.bearing(i)));
+  f.inv_distance += d(layout.invDistance(i));
 }
 
 VecX FilterState::boxMinus(const FilterState& o) const {
@@ -68,7 +70,17 @@ void FilterState::resetFeatureCovariance(int i, double bearing_var, double inv_d
   P(b + 2, b + 2) = inv_distance_var;
 }
 
-void FilterState::symmetrize() { P = 0.5 * (P + P.transpose()).eval(); }
+void FilterState::symmetrize() {
+  // In place, each pair once: the same 0.5 (a + b) as 0.5 (P + Pᵀ) without a temporary.
+  const Eigen::Index n = P.rows();
+  for (Eigen::Index c = 0; c < n; ++c) {
+    for (Eigen::Index r = c + 1; r < n; ++r) {
+      const double v = 0.5 * (P(r, c) + P(c, r));
+      P(r, c) = v;
+      P(c, r) = v;
+    }
+  }
+}
 
 void FilterState::removeFeature(int i) {
   features[i].active = false;

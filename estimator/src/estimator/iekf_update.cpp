@@ -34,10 +34,20 @@ ColumnSpan columnSpan(const MatX& H) {
   return {first, last - first + 1};
 }
 
+/// Temporaries of applyBlock, allocated once per applyReset rather than twice per block.
 template <int N>
-void applyBlock(MatX& P, int at, const Eigen::Matrix<double, N, N>& j) {
-  P.middleRows<N>(at) = (j * P.middleRows<N>(at)).eval();
-  P.middleCols<N>(at) = (P.middleCols<N>(at) * j.transpose()).eval();
+struct BlockScratch {
+  Eigen::Matrix<double, N, Eigen::Dynamic> rows;
+  Eigen::Matrix<double, Eigen::Dynamic, N> cols;
+};
+
+/// P ← J P Jᵀ restricted to the N rows and columns at `at` (J identity elsewhere).
+template <int N>
+void applyBlock(MatX& P, int at, const Eigen::Matrix<double, N, N>& j, BlockScratch<N>& t) {
+  t.rows.noalias() = j * P.middleRows<N>(at);
+  P.middleRows<N>(at) = t.rows;
+  t.cols.noalias() = P.middleCols<N>(at) * j.transpose();
+  P.middleCols<N>(at) = t.cols;
 }
 
 }  // namespace
@@ -45,15 +55,19 @@ void applyBlock(MatX& P, int at, const Eigen::Matrix<double, N, N>& j) {
 void applyReset(const FilterState& prior, const VecX& delta, MatX& P) {
   using L = StateLayout;
   const StateLayout& l = prior.layout;
-  applyBlock<3>(P, L::kAtt, rightJacobian(delta.segment<3>(L::kAtt)));
-  applyBlock<3>(P, L::kCamAtt, rightJacobian(delta.segment<3>(L::kCamAtt)));
-  if (l.has_radar) applyBlock<3>(P, l.radarAtt(), rightJacobian(delta.segment<3>(l.radarAtt())));
+  BlockScratch<3> t3;
+  BlockScratch<2> t2;
+  applyBlock<3>(P, L::kAtt, rightJacobian(delta.segment<3>(L::kAtt)), t3);
+  applyBlock<3>(P, L::kCamAtt, rightJacobian(delta.segment<3>(L::kCamAtt)), t3);
+  if (l.has_radar) {
+    applyBlock<3>(P, l.radarAtt(), rightJacobian(delta.segment<3>(l.radarAtt())), t3);
+  }
   for (int i = 0; i < l.num_features; ++i) {
     if (!prior.features[i].active) continue;
     const int b = l.bearing(i);
     const Mat32 n = prior.features[i].bearing.tangentBasis();
     const Eigen::Matrix2d j = n.transpose() * rightJacobian(n * delta.segment<2>(b)) * n;
-    applyBlock<2>(P, b, j);
+    applyBlock<2>(P, b, j, t2);
   }
 }
 
@@ -72,7 +86,19 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
   mean.features = prior.features;
   VecX e_i = VecX::Zero(prior.layout.dim());
   if (options.initial_delta.size() == e_i.size()) e_i = options.initial_delta;
-  FilterState xi = mean.boxPlus(e_i);
+  const int only = options.measured_feature;
+  const bool one_feature = only >= 0 && only < prior.layout.num_features;
+  // The linearisation point x̂ ⊞ e_i (with one_feature: ⊞ on that slot only).
+  FilterState xi = mean;
+  auto relinearise = [&] {
+    if (one_feature) {
+      xi.features[only] = mean.features[only];
+      xi.applyFeatureDelta(only, e_i);
+    } else {
+      xi = mean.boxPlus(e_i);
+    }
+  };
+  relinearise();
   VecX r;
   MatX H;
   MatX pht;
@@ -114,7 +140,7 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
     const VecX e_next = -pht * s_llt.solve(nu);
     const double step = (e_next - e_i).norm();
     e_i = e_next;
-    xi = mean.boxPlus(e_i);
+    relinearise();
     if (step < options.stop_norm) {
       converged = true;
       break;
@@ -132,6 +158,7 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
     result.status = UpdateStatus::kNumericFailure;
     return result;
   }
+  if (one_feature) xi = mean.boxPlus(e_i);
   if (options.accept && !options.accept(xi)) {
     result.status = UpdateStatus::kRejected;
     return result;

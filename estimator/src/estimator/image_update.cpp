@@ -134,6 +134,7 @@ ImageUpdateCounts updateImage(FilterState& x, std::vector<FeatureTrack>& tracks,
     opt.max_iterations = cfg.iekf_max_iterations;
     opt.stop_norm = cfg.iekf_stop_norm;
     opt.chi2_threshold = cfg.chi2_threshold;
+    opt.measured_feature = slot;  // photometricMeasurement reads only this slot
     opt.accept = [&](const FilterState& c) {
       return matchIsGood(c, slot, track.patch, warp, pyramid, camera, cfg);
     };

@@ -51,6 +51,8 @@ struct FilterState {
   FilterState boxPlus(const VecX& delta) const;
   /// In-place x ← x ⊞ δ (the covariance is untouched).
   void applyDelta(const VecX& delta);
+  /// In-place x ← x ⊞ δ on feature slot i only (bearing and inverse distance; nothing if inactive).
+  void applyFeatureDelta(int i, const VecX& delta);
   /// this ⊟ other: the error vector δ with other ⊞ δ = this (same layout).
   VecX boxMinus(const FilterState& other) const;
 

@@ -32,6 +32,11 @@ struct IekfOptions {
   /// A last check of the updated mean before anything is committed (e.g. the patch error at the
   /// new feature position); false rejects the update with kRejected.
   std::function<bool(const FilterState& updated)> accept;
+  /// ≥ 0: `h` reads only this feature slot of the state it is given (e.g. a photometric row on
+  /// one feature). The iterations then move only that slot of the linearisation point (the rest
+  /// stays at the prior, where h does not look) and the full x̂ ⊞ e is formed once, at the end:
+  /// the same result without a full-state ⊞ per iteration. −1: h may read anything.
+  int measured_feature = -1;
 };
 
 enum class UpdateStatus {
