@@ -164,6 +164,61 @@ TEST(VisionPhotometric, PatchErrorIgnoresOffsetAndSeesMisalignment) {
   }
 }
 
+TEST(VisionPhotometric, PatchErrorIsTheRmsOfTheMeanFreeDifferencesPerLevel) {
+  // patchError samples only intensities (no Jacobian rows): check it against the definition,
+  // the current patch sampled by MultilevelPatch with the same (non-trivial) warp.
+  const Scene s = makeScene(Eigen::Vector2d(0.3, -0.2), 1.1, 5.0);
+  Eigen::Matrix2d warp;
+  warp << 1.05, 0.1, -0.08, 0.95;
+  int checked = 0;
+  for (const DetectedFeature& f : s.features) {
+    const std::optional<double> e = patchError(s.cur, f.patch, f.pixel, warp, 1, 2);
+    const MultilevelPatch cur = MultilevelPatch::extractLevels(s.cur, f.pixel, 1, 2, warp);
+    if (!cur.isValidRange(1, 2)) continue;  // near the border: the bordered sample does not fit
+    ASSERT_TRUE(e);
+    ++checked;
+    double sq = 0.0;
+    for (int l = 1; l <= 2; ++l) {
+      const Patch& a = cur.level(l);
+      const Patch& b = f.patch.level(l);
+      double mean_a = 0.0, mean_b = 0.0;
+      for (int k = 0; k < kPatchArea; ++k) {
+        mean_a += a.intensity[k];
+        mean_b += b.intensity[k];
+      }
+      mean_a /= kPatchArea;
+      mean_b /= kPatchArea;
+      for (int k = 0; k < kPatchArea; ++k) {
+        const double d = (a.intensity[k] - mean_a) - (b.intensity[k] - mean_b);
+        sq += d * d;
+      }
+    }
+    EXPECT_NEAR(*e, std::sqrt(sq / (2 * kPatchArea)), 1e-9);
+  }
+  EXPECT_GE(checked, 5);
+}
+
+TEST(VisionPhotometric, DiscriminativenessGivenTheMatchErrorEqualsTheFullTest) {
+  const Scene s = makeScene(Eigen::Vector2d(0.4, 0.1));
+  int discriminative = 0;
+  for (const DetectedFeature& f : s.features) {
+    for (double step : {0.05, 2.0, 5.0}) {
+      const std::vector<Eigen::Vector2d> probes = {f.pixel + Eigen::Vector2d(step, 0),
+                                                   f.pixel - Eigen::Vector2d(step, 0),
+                                                   f.pixel + Eigen::Vector2d(0, step),
+                                                   f.pixel - Eigen::Vector2d(0, step)};
+      const bool full = isDiscriminative(s.cur, f.patch, f.pixel, kIdentity, probes, 1, 2);
+      const std::optional<double> e = patchError(s.cur, f.patch, f.pixel, kIdentity, 1, 2);
+      ASSERT_TRUE(e);
+      EXPECT_EQ(isDiscriminativeGivenMatchError(s.cur, f.patch, *e, kIdentity, probes, 1, 2),
+                full);
+      discriminative += full ? 1 : 0;
+    }
+  }
+  EXPECT_GT(discriminative, 0);
+  EXPECT_LT(discriminative, 3 * static_cast<int>(s.features.size()));  // both outcomes occur
+}
+
 // A textured match is discriminative; on vertical stripes of period 8 px the probes one period
 // away along x and the probes along y look exactly like the match.
 TEST(VisionPhotometric, DiscriminativenessRejectsRepetitiveTexture) {

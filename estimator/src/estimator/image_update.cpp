@@ -28,8 +28,8 @@ bool matchIsGood(const FilterState& c, int slot, const vision::MultilevelPatch& 
   }
   vision::DiscriminativenessOptions o;
   o.ratio = cfg.discriminativeness_ratio;
-  return vision::isDiscriminative(pyr, patch, *px, warp, probes, cfg.min_level, cfg.max_level,
-                                  o);
+  return vision::isDiscriminativeGivenMatchError(pyr, patch, *err, warp, probes, cfg.min_level,
+                                                 cfg.max_level, o);
 }
 
 vision::TrackStatus statusOf(UpdateStatus s) {

@@ -20,13 +20,15 @@ struct Rows {
   double jy[kMaxRows];
 };
 
-/// Fills `rows` with the usable levels in [min_level, max_level]; the Jacobian is without gain.
+/// Fills `rows` with the usable levels in [min_level, max_level]; the Jacobian (without gain)
+/// only if `with_jacobian` (a patch error needs the intensities alone).
 void collectRows(const ImagePyramid& current,
                  const MultilevelPatch& reference,
                  const Eigen::Vector2d& pixel0,
                  const Eigen::Matrix2d& warp,
                  int min_level,
                  int max_level,
+                 bool with_jacobian,
                  Rows& rows) {
   rows.n = 0;
   if (!pixel0.allFinite() || current.empty()) return;
@@ -40,6 +42,11 @@ void collectRows(const ImagePyramid& current,
       continue;
     }
     const Patch& p = reference.level(l);
+    if (!with_jacobian) {
+      std::copy(p.intensity.begin(), p.intensity.end(), rows.ref + rows.n);
+      rows.n += kPatchArea;
+      continue;
+    }
     const double s = ImagePyramid::scale(l);
     for (int k = 0; k < kPatchArea; ++k) {
       const int r = rows.n + k;
@@ -61,7 +68,7 @@ PhotometricReduction reducePhotometric(const ImagePyramid& current,
                                        const PhotometricOptions& options) {
   PhotometricReduction out;
   Rows rows;
-  collectRows(current, reference, pixel0, warp, options.min_level, options.max_level, rows);
+  collectRows(current, reference, pixel0, warp, options.min_level, options.max_level, true, rows);
   const int n = rows.n;
   if (n == 0) return out;
 
@@ -143,7 +150,7 @@ std::optional<double> patchError(const ImagePyramid& current,
                                  int min_level,
                                  int max_level) {
   Rows rows;
-  collectRows(current, reference, pixel0, warp, min_level, max_level, rows);
+  collectRows(current, reference, pixel0, warp, min_level, max_level, false, rows);
   if (rows.n == 0) return std::nullopt;
   double sq = 0.0;
   for (int start = 0; start < rows.n; start += kPatchArea) {
@@ -173,7 +180,19 @@ bool isDiscriminative(const ImagePyramid& current,
   const std::optional<double> match =
       patchError(current, reference, pixel0, warp, min_level, max_level);
   if (!match) return false;
-  const double threshold = options.ratio * std::max(*match, options.error_floor);
+  return isDiscriminativeGivenMatchError(
+      current, reference, *match, warp, probes, min_level, max_level, options);
+}
+
+bool isDiscriminativeGivenMatchError(const ImagePyramid& current,
+                                     const MultilevelPatch& reference,
+                                     double match_error,
+                                     const Eigen::Matrix2d& warp,
+                                     const std::vector<Eigen::Vector2d>& probes,
+                                     int min_level,
+                                     int max_level,
+                                     const DiscriminativenessOptions& options) {
+  const double threshold = options.ratio * std::max(match_error, options.error_floor);
   int count = 0;
   for (const Eigen::Vector2d& probe : probes) {
     const std::optional<double> e =

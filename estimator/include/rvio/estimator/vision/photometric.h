@@ -81,5 +81,14 @@ bool isDiscriminative(const ImagePyramid& current,
                       int min_level,
                       int max_level,
                       const DiscriminativenessOptions& options = {});
+/// The same test with the error at the match already known (`match_error` = patchError there).
+bool isDiscriminativeGivenMatchError(const ImagePyramid& current,
+                                     const MultilevelPatch& reference,
+                                     double match_error,
+                                     const Eigen::Matrix2d& warp,
+                                     const std::vector<Eigen::Vector2d>& probes,
+                                     int min_level,
+                                     int max_level,
+                                     const DiscriminativenessOptions& options = {});
 
 }  // namespace rvio::estimator::vision
