@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <initializer_list>
+#include <map>
 #include <opencv2/core.hpp>
 
 #include "rvio/estimator/estimator.h"
+#include "rvio/estimator/vision/image_pyramid.h"
 #include "support/synthetic_scene.h"
 
 using namespace rvio::estimator;
@@ -35,6 +38,27 @@ rvio::ImuSample still(rvio::TimeNs t) {
 cv::Mat stillView(const EstimatorConfig& cfg) {
   return rvio::test::PlaneScene().render(cfg.camera, cfg.filter.camera.q_BS,
                                          cfg.filter.camera.p_BS_B);
+}
+
+/// 1.5 s of the wobble over the plane (IMU at 200 Hz, images at 20 Hz from the camera of `cfg`),
+/// every message to each estimator in turn, all of them given the same image. Returns the images.
+int flyWobble(const EstimatorConfig& cfg, std::initializer_list<Estimator*> estimators) {
+  const rvio::test::WobbleTrajectory traj;
+  const rvio::test::PlaneScene scene;
+  int images = 0;
+  for (int k = 0; k <= 300; ++k) {
+    const rvio::TimeNs t = secondsToNs(0.005 * k);
+    for (Estimator* e : estimators) e->addImu(traj.imu(t));
+    if (k % 10 == 0 && k > 0) {
+      const rvio::test::TrajectoryPoint s = traj.at(rvio::nsToSeconds(t));
+      const rvio::SensorExtrinsics& cam = cfg.filter.camera;
+      const cv::Mat img =
+          scene.render(cfg.camera, s.q_IB * cam.q_BS, s.p_IB_I + s.q_IB * cam.p_BS_B);
+      for (Estimator* e : estimators) e->addImage(rvio::Image{t, img});
+      ++images;
+    }
+  }
+  return images;
 }
 
 }  // namespace
@@ -183,18 +207,7 @@ TEST(Estimator, TwoEstimatorsSideBySideAreIndependentAndDeterministic) {
   Estimator a(cfg), b(cfg);
   cfg.filter.max_features = 5;
   Estimator c(cfg);
-  const rvio::test::WobbleTrajectory traj;
-  const rvio::test::PlaneScene scene;
-  for (int k = 0; k <= 300; ++k) {
-    const rvio::TimeNs t = secondsToNs(0.005 * k);
-    for (Estimator* e : {&a, &b, &c}) e->addImu(traj.imu(t));
-    if (k % 10 == 0 && k > 0) {
-      const rvio::test::TrajectoryPoint s = traj.at(rvio::nsToSeconds(t));
-      const rvio::SensorExtrinsics& cam = cfg.filter.camera;
-      const cv::Mat img = scene.render(cfg.camera, s.q_IB * cam.q_BS, s.p_IB_I + s.q_IB * cam.p_BS_B);
-      for (Estimator* e : {&a, &b, &c}) e->addImage(rvio::Image{t, img});
-    }
-  }
+  flyWobble(cfg, {&a, &b, &c});
   ASSERT_TRUE(a.latest() && b.latest() && c.latest());
   EXPECT_EQ(a.latest()->p_IB_I, b.latest()->p_IB_I);
   EXPECT_EQ(a.latest()->covariance, b.latest()->covariance);
@@ -310,4 +323,53 @@ TEST(Estimator, AnImageWaitingForTheImuIsCopiedSoTheCallerMayReuseItsBuffer) {
   ASSERT_TRUE(reused.latest() && kept.latest());
   EXPECT_EQ(reused.latest()->p_IB_I, kept.latest()->p_IB_I);
   EXPECT_EQ(reused.latest()->covariance, kept.latest()->covariance);
+}
+
+TEST(Estimator, EstimatorsSharingOnePyramidPerImageGiveTheEstimatesOfOneBuildingItsOwn) {
+  const EstimatorConfig cfg = smallConfig();
+  Estimator own(cfg), b(cfg), c(cfg);
+  // the source: one pyramid per stamp, built by whichever estimator asks first
+  std::map<rvio::TimeNs, std::shared_ptr<vision::ImagePyramid>> pyramids;
+  int calls = 0;
+  const PyramidSource source = [&](const rvio::Image& image, int levels) {
+    ++calls;
+    auto& p = pyramids[image.t_ns];
+    if (!p) {
+      p = std::make_shared<vision::ImagePyramid>();
+      p->build(image.gray, levels);
+    }
+    return std::shared_ptr<const vision::ImagePyramid>(p);
+  };
+  b.setPyramidSource(source);
+  c.setPyramidSource(source);
+  const int images = flyWobble(cfg, {&own, &b, &c});
+  EXPECT_EQ(calls, 2 * images);
+  EXPECT_EQ(static_cast<int>(pyramids.size()), images);
+  ASSERT_TRUE(own.latest() && b.latest() && c.latest());
+  EXPECT_GT(own.latest()->features.size(), 5u);
+  for (const Estimator* e : {&b, &c}) {
+    EXPECT_EQ(e->latest()->p_IB_I, own.latest()->p_IB_I);
+    EXPECT_EQ(e->latest()->q_IB.coeffs(), own.latest()->q_IB.coeffs());
+    EXPECT_EQ(e->latest()->covariance, own.latest()->covariance);
+  }
+}
+
+TEST(Estimator, APyramidOfAnotherImageFromTheSourceIsNotUsed) {
+  // A source giving the wrong image's pyramid (another buffer) or the wrong levels: the estimator
+  // builds its own, so the estimates do not change.
+  const EstimatorConfig cfg = smallConfig();
+  Estimator own(cfg), fooled(cfg);
+  const cv::Mat other = stillView(cfg).clone();
+  fooled.setPyramidSource([&](const rvio::Image&, int levels) {
+    auto p = std::make_shared<vision::ImagePyramid>();
+    p->build(cv::Mat(other.size(), CV_8UC1, cv::Scalar(9)), levels);
+    return std::shared_ptr<const vision::ImagePyramid>(p);
+  });
+  for (Estimator* e : {&own, &fooled}) {
+    for (int k = 0; k <= 200; ++k) e->addImu(still(secondsToNs(0.005 * k)));
+    e->addImage(rvio::Image{secondsToNs(0.8), stillView(cfg)});
+  }
+  EXPECT_GT(own.health().features_active, 5);
+  EXPECT_EQ(fooled.health().features_active, own.health().features_active);
+  EXPECT_EQ(fooled.latest()->covariance, own.latest()->covariance);
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <opencv2/features2d.hpp>
+
 #include "rvio/estimator/vision/image_pyramid.h"
 #include "rvio/estimator/vision/patch.h"
 
@@ -123,4 +125,33 @@ TEST(VisionPatch, FitsAgreesWithExtract) {
     }
   }
   EXPECT_GT(inside, 100);
+}
+
+TEST(ImagePyramid, FastCornersAreCvFastOnTheLevelComputedOncePerLevelAndThreshold) {
+  cv::Mat img(240, 320, CV_8UC1);
+  cv::randu(img, 0, 255);
+  ImagePyramid pyr;
+  pyr.build(img, 3);
+  for (int l = 0; l < 3; ++l) {
+    for (int threshold : {5, 20}) {
+      std::vector<cv::KeyPoint> expected;
+      cv::FAST(pyr.level(l), expected, threshold, true);
+      const std::vector<cv::KeyPoint>& got = pyr.fastCorners(l, threshold);
+      ASSERT_EQ(got.size(), expected.size());
+      ASSERT_FALSE(got.empty());
+      for (std::size_t i = 0; i < got.size(); ++i) {
+        EXPECT_EQ(got[i].pt, expected[i].pt);
+        EXPECT_EQ(got[i].response, expected[i].response);
+      }
+      EXPECT_EQ(&pyr.fastCorners(l, threshold), &got);  // the memo, not a second detection
+    }
+  }
+  EXPECT_NE(pyr.fastCorners(1, 5).size(), pyr.fastCorners(1, 20).size());
+  // a copy shares the memo; a rebuild starts a new one
+  const ImagePyramid copy = pyr;
+  EXPECT_EQ(&copy.fastCorners(1, 5), &pyr.fastCorners(1, 5));
+  pyr.build(blobImage(100, 100, 5), 3);
+  EXPECT_NE(pyr.fastCorners(1, 5).size(), copy.fastCorners(1, 5).size());
+  EXPECT_THROW(pyr.fastCorners(3, 5), std::out_of_range);
+  EXPECT_THROW(ImagePyramid().fastCorners(0, 5), std::out_of_range);
 }

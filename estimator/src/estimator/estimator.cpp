@@ -68,7 +68,8 @@ struct Estimator::Impl {
   std::optional<EstimatorOutput> latest;
   RadarHandler radar_handler;
   DepthInitializer depth_initializer;
-  vision::ImagePyramid pyramid;
+  vision::ImagePyramid pyramid;  // built here unless pyramid_source gives the image's own
+  PyramidSource pyramid_source;
 
   explicit Impl(const EstimatorConfig& c)
       : cfg(c), filter(c.filter), camera(c.camera), tracks(c.filter.max_features) {}
@@ -220,10 +221,17 @@ void Estimator::Impl::process() {
 void Estimator::Impl::processImage(const Image& image) {
   ++health.images_processed;
   if (!cfg.vision.enabled || cfg.filter.max_features == 0) return;
-  pyramid.build(image.gray, cfg.vision.pyramid_levels);
+  const int levels = cfg.vision.pyramid_levels;
+  const std::shared_ptr<const vision::ImagePyramid> shared =
+      pyramid_source ? pyramid_source(image, levels) : nullptr;
+  const bool use_shared = shared && shared->numLevels() == levels &&
+                          shared->level(0).data == image.gray.data &&
+                          shared->level(0).size() == image.gray.size();
+  if (!use_shared) pyramid.build(image.gray, levels);
+  const vision::ImagePyramid& pyr = use_shared ? *shared : pyramid;
   FilterState& x = filter.state();
-  const ImageUpdateCounts c = updateImage(x, tracks, pyramid, camera, cfg.vision);
-  const FeatureManagementCounts mc = manageFeatures(x, tracks, pyramid, camera, cfg.vision,
+  const ImageUpdateCounts c = updateImage(x, tracks, pyr, camera, cfg.vision);
+  const FeatureManagementCounts mc = manageFeatures(x, tracks, pyr, camera, cfg.vision,
                                                     image.t_ns, next_feature_id,
                                                     depth_initializer);
   health.features_tracked = c.tracked;
@@ -340,6 +348,9 @@ void Estimator::Impl::emit(EstimatorOutput::Source source) {
 void Estimator::setRadarHandler(RadarHandler handler) { impl_->radar_handler = std::move(handler); }
 void Estimator::setDepthInitializer(DepthInitializer initializer) {
   impl_->depth_initializer = std::move(initializer);
+}
+void Estimator::setPyramidSource(PyramidSource source) {
+  impl_->pyramid_source = std::move(source);
 }
 std::vector<EstimatorOutput> Estimator::takeOutputs() {
   std::vector<EstimatorOutput> out;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/features2d.hpp>
 
 namespace rvio::estimator::vision {
 namespace {
@@ -41,12 +40,9 @@ std::vector<FeatureCandidate> detectCandidates(const ImagePyramid& pyramid,
   std::vector<Corner> corners;
   const bool gridded = options.max_per_cell > 0 && options.cell_size_px > 0.0;
   const int cells_x = gridded ? static_cast<int>(std::ceil(image0.cols / options.cell_size_px)) : 1;
-  std::vector<cv::KeyPoint> keypoints;
   const int last = std::min(options.max_level, pyramid.numLevels() - 1);
   for (int l = std::max(options.min_level, 0); l <= last; ++l) {
-    keypoints.clear();
-    cv::FAST(pyramid.level(l), keypoints, options.fast_threshold, true);
-    for (const cv::KeyPoint& kp : keypoints) {
+    for (const cv::KeyPoint& kp : pyramid.fastCorners(l, options.fast_threshold)) {
       const Eigen::Vector2d pixel = pyramid.toLevel0(Eigen::Vector2d(kp.pt.x, kp.pt.y), l);
       if ((pixel - centre).norm() > options.valid_radius_px) continue;
       if (!MultilevelPatch::fits(pyramid, pixel, options.patch_max_level)) continue;

@@ -1,10 +1,19 @@
 #include "rvio/estimator/vision/image_pyramid.h"
 
+#include <map>
+#include <mutex>
+#include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace rvio::estimator::vision {
+
+struct ImagePyramid::CornerMemo {
+  std::mutex mutex;
+  std::map<std::pair<int, int>, std::vector<cv::KeyPoint>> corners;  // (level, threshold)
+};
 
 void ImagePyramid::build(const cv::Mat& gray, int num_levels) {
   if (num_levels < 1 || num_levels > kMaxPyramidLevels) {
@@ -23,6 +32,23 @@ void ImagePyramid::build(const cv::Mat& gray, int num_levels) {
   }
   for (int l = num_levels; l < kMaxPyramidLevels; ++l) levels_[l].release();
   num_levels_ = num_levels;
+  corners_ = std::make_shared<CornerMemo>();
+}
+
+const std::vector<cv::KeyPoint>& ImagePyramid::fastCorners(int l, int threshold) const {
+  if (l < 0 || l >= num_levels_) {
+    throw std::out_of_range("ImagePyramid::fastCorners: level " + std::to_string(l) +
+                            " of a pyramid with " + std::to_string(num_levels_) + " levels");
+  }
+  std::lock_guard lock(corners_->mutex);
+  const auto key = std::make_pair(l, threshold);
+  auto it = corners_->corners.find(key);
+  if (it == corners_->corners.end()) {
+    std::vector<cv::KeyPoint> found;
+    cv::FAST(levels_[l], found, threshold, true);
+    it = corners_->corners.emplace(key, std::move(found)).first;
+  }
+  return it->second;
 }
 
 }  // namespace rvio::estimator::vision

@@ -66,6 +66,12 @@ class EstimatorRun : public ConfigurationRun {
     std::filesystem::create_directories(dir);
     feature_dir_ = dir;
   }
+  void sharePyramids(std::shared_ptr<SharedPyramids> pyramids) override {
+    if (!estimator_.config().vision.enabled || !pyramids) return;
+    estimator_.setPyramidSource([pyramids](const Image& image, int levels) {
+      return pyramids->get(image, levels);
+    });
+  }
   void onRadar(const RadarScan& m) override {
     estimator_.addRadar(m);
     drain();

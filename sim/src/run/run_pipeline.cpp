@@ -28,8 +28,12 @@ RunPipeline::RunPipeline(const std::vector<std::string>& configurations,
     }
     entries_.push_back(std::move(e));
   }
+  // the vision configurations see the same images: one pyramid (and FAST corners) per image
+  const auto pyramids = std::make_shared<SharedPyramids>();
   for (Entry& e : entries_) {
-    if (e.run) fan_.add(e.name, e.run.get());
+    if (!e.run) continue;
+    e.run->sharePyramids(pyramids);
+    fan_.add(e.name, e.run.get());
   }
 }
 

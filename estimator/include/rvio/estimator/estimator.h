@@ -92,7 +92,19 @@ struct EstimatorOutput {
   Health health;
 };
 
+namespace vision {
+class ImagePyramid;
+}
+
 class Estimator;
+/// Where the estimator takes an image's pyramid from instead of building its own: one pyramid
+/// (and its FAST corners) per image shared by the estimators fed the same stream. Called with the
+/// image being processed and vision.pyramid_levels. The result is used only if it has that many
+/// levels and its level 0 is the image's own pixel buffer (else, or if null, the estimator builds
+/// its own), so it must be that image's pyramid; the estimates are the same either way.
+using PyramidSource =
+    std::function<std::shared_ptr<const vision::ImagePyramid>(const Image& image, int levels)>;
+
 /// Runs the radar update of one scan at its mid-chirp time (the state is already there).
 /// Returns false if the scan was not used.
 using RadarHandler = std::function<bool(Filter& filter, const ImuBuffer& imu,
@@ -113,6 +125,7 @@ class Estimator {
 
   void setRadarHandler(RadarHandler handler);
   void setDepthInitializer(DepthInitializer initializer);
+  void setPyramidSource(PyramidSource source);
 
   /// Outputs produced since the last call, oldest first.
   std::vector<EstimatorOutput> takeOutputs();

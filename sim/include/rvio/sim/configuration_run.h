@@ -18,6 +18,7 @@
 #include "rvio/sim/dataset.h"
 #include "rvio/sim/estimator_settings.h"
 #include "rvio/sim/message_stream.h"
+#include "rvio/sim/shared_pyramids.h"
 
 namespace rvio::sim {
 
@@ -29,6 +30,9 @@ class ConfigurationRun : public MessageSink {
   /// From now on, write every processed image with the tracked features drawn on it as
   /// DIR/<t_ns>.png (estimator/feature_image.h). Configurations without vision ignore it.
   virtual void saveFeatureImages(const std::string& dir) { (void)dir; }
+  /// From now on, take each image's pyramid from `pyramids`, shared with the other
+  /// configurations fed the same stream (same estimates). Configurations without vision ignore it.
+  virtual void sharePyramids(std::shared_ptr<SharedPyramids> pyramids) { (void)pyramids; }
 };
 
 /// The paper's four, in the table's order.

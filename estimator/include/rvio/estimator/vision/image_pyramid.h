@@ -3,7 +3,9 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace rvio::estimator::vision {
 
@@ -42,7 +44,15 @@ class ImagePyramid {
     return offsets_[l] + pixel_l * static_cast<double>(1 << l);
   }
 
+  /// The FAST corners of level l: cv::FAST(level(l), corners, threshold, nonmax suppression on),
+  /// computed on the first call for (l, threshold) and kept until the next build(). A pyramid
+  /// shared by several estimators (one image, several configurations) so detects once.
+  /// Thread-safe; copies of the pyramid share what was computed.
+  const std::vector<cv::KeyPoint>& fastCorners(int l, int threshold) const;
+
  private:
+  struct CornerMemo;
+  std::shared_ptr<CornerMemo> corners_;
   int num_levels_ = 0;
   std::array<cv::Mat, kMaxPyramidLevels> levels_;
   std::array<Eigen::Vector2d, kMaxPyramidLevels> offsets_{};
