@@ -100,10 +100,11 @@ std::vector<bool> lockoutRecovery(const FilterState& x,
   for (const RadarPoint& point : scan.points) {
     if (!config.filter.accepts(point)) continue;
     Row12 h;
-    const double r =
-        residualAt(prior, Vec12::Zero(), rows.blocks, point.p_R.normalized(), point.v_r, h);
+    const Eigen::Vector3d mu = point.p_R.normalized();
+    const double r = residualAt(prior, Vec12::Zero(), rows.blocks, mu, point.v_r, h);
+    const double noise = pointNoiseVariance(config, mu, point.snr_db, radarVelocity(prior));
     ++valid;
-    gated += r * r / (h * c * h.transpose() + config.noise_variance) > config.chi2_gate;
+    gated += r * r / (h * c * h.transpose() + noise) > config.chi2_gate;
   }
   const double share = config.recovery_gated_share;
   if (valid < config.recovery_min_points || gated <= share * valid) return {};
@@ -116,6 +117,21 @@ std::vector<bool> lockoutRecovery(const FilterState& x,
 }
 
 }  // namespace
+
+double bearingNoiseVariance(const DopplerUpdateConfig& config, double snr_db) {
+  if (!(config.angular_resolution_deg > 0.0)) return 0.0;
+  const double s = std::sin(config.angular_resolution_deg * M_PI / 180.0);
+  return s * s / (2.0 * std::pow(10.0, snr_db / 10.0));
+}
+
+double pointNoiseVariance(const DopplerUpdateConfig& config,
+                          const Eigen::Vector3d& mu_R,
+                          double snr_db,
+                          const Eigen::Vector3d& v_R) {
+  const double sigma2 = bearingNoiseVariance(config, snr_db);
+  if (sigma2 == 0.0) return config.noise_variance;
+  return config.noise_variance + sigma2 * (v_R - mu_R.dot(v_R) * mu_R).squaredNorm();
+}
 
 double dopplerResidual(const FilterState& x,
                        const SensorExtrinsics& fixed_radar,
@@ -138,7 +154,8 @@ DopplerScanStats updateDopplerScan(FilterState& x,
                                    const RadarScan& scan,
                                    const Eigen::Vector3d& omega_bar_B,
                                    const SensorExtrinsics& fixed_radar,
-                                   const DopplerUpdateConfig& config) {
+                                   const DopplerUpdateConfig& config,
+                                   bool hold_extrinsics) {
   DopplerScanStats stats;
   stats.points = static_cast<int>(scan.points.size());
   const SparseRows rows = sparseRowsOf(x.layout);
@@ -149,6 +166,8 @@ DopplerScanStats updateDopplerScan(FilterState& x,
   Eigen::VectorXd e_scan = Eigen::VectorXd::Zero(dim);  // summed correction, for the reset
   const std::vector<bool> ungated = lockoutRecovery(x, scan, omega_bar_B, fixed_radar, config);
   stats.gate_recovered = !ungated.empty();
+  stats.extrinsics_held = hold_extrinsics && rows.blocks == 4;
+  Eigen::VectorXd pht_held;  // pht with the extrinsic rows zeroed, when held
 
   for (size_t k = 0; k < scan.points.size(); ++k) {
     const RadarPoint& point = scan.points[k];
@@ -158,6 +177,7 @@ DopplerScanStats updateDopplerScan(FilterState& x,
     }
     const Eigen::Vector3d mu = point.p_R.normalized();
     const DopplerModelInput prior = modelInput(x, fixed_radar, omega_bar_B);
+    const double noise = pointNoiseVariance(config, mu, point.snr_db, radarVelocity(prior));
 
     // iterate on the 12 entries h depends on; pht = P Hᵀ is re-gathered per linearisation
     const bool gate = config.chi2_gate > 0.0 && (ungated.empty() || !ungated[k]);
@@ -167,20 +187,25 @@ DopplerScanStats updateDopplerScan(FilterState& x,
     bool ok = true;
     for (int it = 0; it < std::max(1, config.max_iterations); ++it) {
       const double r = residualAt(prior, e, rows.blocks, mu, point.v_r, h);
+      // held extrinsics: h is taken at their estimate, as if they were known
+      const int h_blocks = stats.extrinsics_held ? 2 : rows.blocks;
+      if (stats.extrinsics_held) h.tail<6>().setZero();
       pht.noalias() = P.middleCols<3>(rows.offset[0]) * h.segment<3>(0).transpose();
-      for (int b = 1; b < rows.blocks; ++b) {
+      for (int b = 1; b < h_blocks; ++b) {
         pht.noalias() += P.middleCols<3>(rows.offset[b]) * h.segment<3>(3 * b).transpose();
       }
       Vec12 pht_sparse = Vec12::Zero();
       for (int b = 0; b < rows.blocks; ++b)
         pht_sparse.segment<3>(3 * b) = pht.segment<3>(rows.offset[b]);
-      s = h.head(n).dot(pht_sparse.head(n)) + config.noise_variance;
+      s = h.head(n).dot(pht_sparse.head(n)) + noise;
       nu = r - h.head(n).dot(e.head(n));
       if (!std::isfinite(s) || !std::isfinite(nu) || !(s > 0.0)) {
         ok = false;
         break;
       }
-      const Vec12 e_next = -pht_sparse * (nu / s);
+      Vec12 gain_sparse = pht_sparse;
+      if (stats.extrinsics_held) gain_sparse.tail<6>().setZero();
+      const Vec12 e_next = -gain_sparse * (nu / s);
       const double step = (e_next - e).norm();
       e = e_next;
       if (step < config.stop_norm) break;
@@ -194,9 +219,20 @@ DopplerScanStats updateDopplerScan(FilterState& x,
       continue;
     }
     // accept: the full correction, the mean, and P ← P − pht phtᵀ / s
-    e_full = -pht * (nu / s);
-    applySparse(x, rows, e_full);
-    P.noalias() -= pht * (pht.transpose() / s);
+    if (stats.extrinsics_held) {
+      // Schmidt update (header): P − (k̃ kᵀ + k k̃ᵀ − k̃ k̃ᵀ) / s
+      pht_held = pht;
+      pht_held.segment<3>(rows.offset[2]).setZero();
+      pht_held.segment<3>(rows.offset[3]).setZero();
+      e_full = -pht_held * (nu / s);
+      applySparse(x, rows, e_full);
+      P.noalias() -= pht_held * (pht.transpose() / s);
+      P.noalias() -= (pht - pht_held) * (pht_held.transpose() / s);
+    } else {
+      e_full = -pht * (nu / s);
+      applySparse(x, rows, e_full);
+      P.noalias() -= pht * (pht.transpose() / s);
+    }
     e_scan += e_full;
     ++stats.accepted;
     stats.inliers.push_back(static_cast<int>(k));

@@ -49,6 +49,11 @@ void readRadarFusionConfig(config::MapReader& r, RadarFusionConfig& c) {
                                  : RadarMode::kEgoVelocity;
   }
   r.optional("estimate_extrinsics", c.estimate_extrinsics);
+  config::MapReader g = r.map("extrinsics_excitation");
+  g.optional("min_bearing_spread", c.extrinsics_excitation.min_bearing_spread,
+             config::range(0.0, 1.0));
+  g.optional("window_scans", c.extrinsics_excitation.window_scans, config::intRange(1, 1000));
+  g.finish();
   r.optional("voxel_depth_init", c.voxel_depth_init);
   r.optional("voxel_depth_inv_distance_var_factor", c.voxel_depth_inv_distance_var_factor,
              positive());
@@ -58,6 +63,7 @@ void readRadarFusionConfig(config::MapReader& r, RadarFusionConfig& c) {
   config::MapReader d = r.map("doppler");
   d.optional("noise_variance", c.doppler.noise_variance, positive());
   d.optional("chi2_gate", c.doppler.chi2_gate, nonNegative());
+  d.optional("angular_resolution_deg", c.doppler.angular_resolution_deg, config::range(0.0, 90.0));
   d.optional("max_iterations", c.doppler.max_iterations, config::intRange(1, 100));
   d.optional("range_min_m", c.doppler.filter.range_min_m, nonNegative());
   d.optional("range_max_m", c.doppler.filter.range_max_m, positive());
@@ -105,7 +111,10 @@ CameraPose cameraPose(const FilterState& x) {
 }  // namespace
 
 RadarFusion::RadarFusion(RadarFusionConfig config, SensorExtrinsics radar_prior)
-    : config_(std::move(config)), radar_prior_(radar_prior), map_(config_.voxel_map) {}
+    : config_(std::move(config)),
+      radar_prior_(radar_prior),
+      map_(config_.voxel_map),
+      excitation_(config_.extrinsics_excitation) {}
 
 RadarScanReport RadarFusion::update(FilterState& x,
                                     const RadarScan& scan,
@@ -127,12 +136,14 @@ RadarScanReport RadarFusion::updateScan(FilterState& x,
     fuseEgoVelocity(x, scan, omega_bar_B, report);
     return report;
   }
-  report.doppler = updateDopplerScan(x, scan, omega_bar_B, radar_prior_, config_.doppler);
+  const bool hold = x.layout.has_radar && excitation_.holdExtrinsics(scan, config_.doppler.filter);
+  report.doppler = updateDopplerScan(x, scan, omega_bar_B, radar_prior_, config_.doppler, hold);
   counters_.points_accepted += report.doppler.accepted;
   counters_.points_gated += report.doppler.gated;
   counters_.points_filtered += report.doppler.filtered;
   counters_.points_failed += report.doppler.failed;
   counters_.scans_gate_recovered += report.doppler.gate_recovered ? 1 : 0;
+  counters_.scans_extrinsics_held += report.doppler.extrinsics_held ? 1 : 0;
   if (config_.voxel_depth_init && !report.doppler.inliers.empty()) {
     report.voxels_pruned = insertInliers(x, scan, report.doppler.inliers);
   }

@@ -5,6 +5,17 @@
 //   H         non-zero only on δv_B, δb_g and, when the radar block is in the state,
 //             δp_BR_B, δθ_BR (state_layout.h)
 //   noise     R = noise_variance (0.002 m²/s², σ ≈ 0.045 m/s, the TI IWR6843 value)
+//             + σ_μ² |v̂_R − (μᵀv̂_R) μ|²     (bearing noise, our addition, off by default)
+//             σ_μ² = sin²(angular_resolution) / (2 SNR)   (SNR linear, from the point's snr_db)
+//   The bearing term: h depends on the bearing, which the radar measures with an error of
+//   σ_μ ≈ resolution / √(2 SNR) (the angle estimate's Cramér–Rao scale); a bearing error δμ ⊥ μ
+//   moves h by −δμᵀ v_R, so its variance is σ_μ² times the squared velocity across the ray,
+//   evaluated at the prior (v̂_R). A weak point 29° resolution at 12 dB (σ_μ ≈ 0.086) errs by
+//   ≈ 0.3 m/s at 4 m/s crossing speed, a 20 dB point by 0.14: one variance for all points (the
+//   paper's) overweights the weak ones and underweights the strong ones. Measured on replays
+//   (extrinsics held over grass): forest1 APE rio 0.81 → 0.56 m, radvio 0.25 → 0.21 m (with
+//   noise_variance 0.005), but no better in the field sweeps (radvio at 4 m/s 1.14 → 1.91 m),
+//   so it stays off.
 //   gate      ν² / S > chi2_gate (6.63, χ² 1 DoF at 99 %) rejects the point
 //   iterate   e_{i+1} = K_i (H_i e_i − r(x̂ ⊞ e_i)) until |e_{i+1} − e_i| < stop_norm (≤ 10 times)
 //
@@ -30,6 +41,15 @@
 //   |v̂_R| + √chi2_gate σ ≤ max_unambiguous_speed_mps,  σ² = uᵀ P_vv u,  u = v̂_B,R / |v̂_B,R|
 // with v̂_R = R_RB (v_B + (ω̄ − b_g) × p_BR_B) the state's radar velocity (u its direction in B).
 // Above it the plain gate decides, as in the paper.
+//
+// Held extrinsics (hold_extrinsics, decided by extrinsics_excitation.h): h is taken at the
+// lever arm's and rotation's estimate as if they were known (their Jacobian blocks zeroed), and
+// they are Schmidt "consider" states of the update (K_c = 0), so a correlation left by earlier
+// scans moves neither their mean nor their covariance block:
+//   P⁺ = P − (k̃ kᵀ + k k̃ᵀ − k̃ k̃ᵀ) / s,  k = P Hᵀ, k̃ = k with the extrinsic rows zeroed.
+// Zeroing the blocks (not only the gain) matters: a consider update with their uncertainty
+// correlates them with the velocity, and the next image update, which knows nothing of consider
+// states, then walks the rotation off through that correlation (15° in 30 s over grass).
 #pragma once
 
 #include <vector>
@@ -42,6 +62,9 @@ namespace rvio::estimator::radar {
 
 struct DopplerUpdateConfig {
   double noise_variance = 0.002;  ///< m²/s² (0.02 for a Zadar radar)
+  /// The radar's angular resolution, for the bearing-noise term of the header; 0: the bearing is
+  /// exact (the paper's model).
+  double angular_resolution_deg = 0.0;
   double chi2_gate = 6.63;        ///< ≤ 0 disables the gate
   int max_iterations = 10;
   double stop_norm = 1e-6;
@@ -62,8 +85,20 @@ struct DopplerScanStats {
   int gated = 0;                ///< rejected by the χ² gate
   int failed = 0;               ///< numeric failure (non-finite, S ≤ 0)
   bool gate_recovered = false;  ///< the lock-out recovery fused REVE inliers ungated
+  bool extrinsics_held = false;  ///< hold_extrinsics was set and the state has the radar block
   std::vector<int> inliers;     ///< indices of the accepted points, in cloud order
 };
+
+/// The bearing-noise variance σ_μ² = sin²(res) / (2 SNR) of a point with SNR `snr_db` (0 when
+/// the resolution is 0): its radial-speed variance is noise_variance + σ_μ² |v_⊥|².
+double bearingNoiseVariance(const DopplerUpdateConfig& config, double snr_db);
+
+/// The measurement variance of a point with bearing mu_R and SNR snr_db when the radar moves
+/// with v_R (its frame): noise_variance + σ_μ² |v_R − (μᵀv_R) μ|².
+double pointNoiseVariance(const DopplerUpdateConfig& config,
+                          const Eigen::Vector3d& mu_R,
+                          double snr_db,
+                          const Eigen::Vector3d& v_R);
 
 /// Residual r = h(x) − v_r of one point and its Jacobian row (layout-sized) at state x. The
 /// radar extrinsics come from the state when it has the radar block, else from `fixed_radar`.
@@ -75,11 +110,13 @@ double dopplerResidual(const FilterState& x,
                        Eigen::RowVectorXd* H = nullptr);
 
 /// Runs the per-point updates of one scan on x (mean and covariance). omega_bar_B is the raw gyro
-/// at mid-chirp; the state must already be propagated to that time.
+/// at mid-chirp; the state must already be propagated to that time. hold_extrinsics: the radar
+/// block of the state (if any) is held (header).
 DopplerScanStats updateDopplerScan(FilterState& x,
                                    const RadarScan& scan,
                                    const Eigen::Vector3d& omega_bar_B,
                                    const SensorExtrinsics& fixed_radar,
-                                   const DopplerUpdateConfig& config);
+                                   const DopplerUpdateConfig& config,
+                                   bool hold_extrinsics = false);
 
 }  // namespace rvio::estimator::radar

@@ -19,6 +19,7 @@
 #include "rvio/config/yaml_config.h"
 #include "rvio/estimator/radar/doppler_update.h"
 #include "rvio/estimator/radar/ego_velocity.h"
+#include "rvio/estimator/radar/extrinsics_excitation.h"
 #include "rvio/estimator/radar/voxel_map.h"
 #include "rvio/estimator/update/iekf_update.h"
 
@@ -36,6 +37,8 @@ struct RadarFusionConfig {
   /// Radar lever arm and rotation in the state (random walk and initial covariance live in the
   /// filter's ProcessNoise/InitialCovariance: 1e-8, 1e-4 m², 1e-2 rad²). Off: fixed prior.
   bool estimate_extrinsics = true;
+  /// With estimate_extrinsics: which scans may move them (extrinsics_excitation.h).
+  ExtrinsicsExcitationConfig extrinsics_excitation;
   bool voxel_depth_init = true;  ///< insert inliers in the voxel map, initialise feature depth
   /// A voxel-initialised feature's Var(ρ) = factor · ρ², its own key (not the fallback's).
   /// RadVIO's value is its ROVIO base 0.5 times featureCovScaleFactor 1.0. Measured on replays of
@@ -75,6 +78,7 @@ struct RadarCounters {
   long points_filtered = 0;
   long points_failed = 0;
   long scans_gate_recovered = 0;   ///< scans the lock-out recovery fused ungated
+  long scans_extrinsics_held = 0;  ///< scans the excitation gate held the extrinsics for
   long ego_velocity_rejected = 0;  ///< scans whose ego-velocity was not usable
   long velocity_updates_accepted = 0;
   long velocity_updates_rejected = 0;  ///< gated or failed
@@ -121,6 +125,7 @@ class RadarFusion {
   RadarFusionConfig config_;
   SensorExtrinsics radar_prior_;
   VoxelMap map_;
+  ExtrinsicsExcitationGate excitation_;
   RadarCounters counters_;
   RadarScanReport last_report_;
   std::optional<Eigen::Vector3d> last_prune_p_IB_I_;
