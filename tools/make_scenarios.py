@@ -96,30 +96,30 @@ def expected(**configs):
 # rrxio works indoors (the simulated indoor radar is cleaner than the real one; see the README). After an estimator change that moves these (an improvement, or a change
 # accepted as one): `tools/make_scenarios.py --measured RUN_DIR` prints this table from the
 # metrics.json files of `radvio suite scenarios/short/*.yaml --out RUN_DIR`; paste it, rerun.
-# Measured on main fa47ee5 with the 2.1° radar mount prior (ESTIMATOR, above) (APE m, RPE@10 m m,
-# drift cm/m, return-to-start for fog; None: failed).
+# Measured with the radar extrinsics excitation gate and the bearing-noise term (15 Dec; before
+# them field1/2_short radvio APE 1.07 / 1.35 m, RPE 0.70 / 1.71 m) and the 2.1° radar mount prior
+# (ESTIMATOR, above) (APE m, RPE@10 m m, drift cm/m, return-to-start for fog; None: failed).
 SHORT_MEASURED = {
-    "forest1": dict(rio=(0.393, 0.209, 0.889), vio=(0.482, 0.177, 0.945),
-                    radvio=(0.208, 0.0823, 0.641), rrxio=(0.195, 0.0801, 0.474)),
-    "forest2": dict(rio=(0.358, 0.152, 0.969), vio=(0.562, 0.261, 1.16),
-                    radvio=(0.105, 0.0571, 0.268), rrxio=(0.123, 0.053, 0.255)),
-    "forest3": dict(rio=(0.311, 0.136, 0.585), vio=(0.535, 0.315, 0.812),
-                    radvio=(0.218, 0.102, 0.272), rrxio=(0.256, 0.0932, 0.46)),
-    "forest4": dict(rio=(0.271, 0.115, 0.688), vio=(0.46, 0.287, 0.841),
-                    radvio=(0.0938, 0.0877, 0.157), rrxio=(0.156, 0.068, 0.403)),
-    "indoor_dark1": dict(rio=(0.359, 0.168, 1.35), vio=(0.457, 0.341, 0.444),
-                         radvio=(0.301, 0.124, 1.02), rrxio=(0.328, 0.126, 1.16)),
-    "indoor_dark2": dict(rio=(0.238, 0.142, 0.674), vio=None,
-                         radvio=(0.238, 0.142, 0.674), rrxio=(0.698, 0.327, 1.54)),
-    "indoor_fog1": dict(rio=(0.239, 0.248, 0.356), vio=None,
-                        radvio=(0.239, 0.248, 0.356), rrxio=(0.707, 0.282, 1.82)),
-    "indoor_fog2": dict(rio=(0.216, 0.158, 0.215), vio=None,
-                        radvio=(0.216, 0.158, 0.215), rrxio=(0.628, 0.307, 1.6)),
-    # field1/field2: re-measured with the multi-scale grass texture (grass_texture.h)
-    "field1": dict(rio=(11.1, 4.05, 1.45), vio=(2.64, 0.61, 0.671),
-                   radvio=(1.07, 0.695, 0.519), rrxio=(4.73, 2.06, 0.205)),
+    "forest1": dict(rio=(0.396, 0.155, 0.938), vio=(0.482, 0.177, 0.945),
+                    radvio=(0.182, 0.0741, 0.463), rrxio=(0.195, 0.0801, 0.474)),
+    "forest2": dict(rio=(0.325, 0.195, 0.888), vio=(0.562, 0.261, 1.16),
+                    radvio=(0.116, 0.107, 0.307), rrxio=(0.123, 0.053, 0.255)),
+    "forest3": dict(rio=(0.319, 0.142, 0.56), vio=(0.535, 0.315, 0.812),
+                    radvio=(0.215, 0.0983, 0.243), rrxio=(0.256, 0.0932, 0.46)),
+    "forest4": dict(rio=(0.288, 0.158, 0.753), vio=(0.46, 0.287, 0.841),
+                    radvio=(0.0946, 0.0494, 0.192), rrxio=(0.156, 0.068, 0.403)),
+    "indoor_dark1": dict(rio=(0.363, 0.17, 1.37), vio=(0.457, 0.341, 0.444),
+                         radvio=(0.301, 0.125, 1.01), rrxio=(0.328, 0.126, 1.16)),
+    "indoor_dark2": dict(rio=(0.238, 0.14, 0.675), vio=None,
+                         radvio=(0.238, 0.14, 0.675), rrxio=(0.698, 0.327, 1.54)),
+    "indoor_fog1": dict(rio=(0.242, 0.248, 0.36), vio=None,
+                        radvio=(0.242, 0.248, 0.36), rrxio=(0.707, 0.282, 1.82)),
+    "indoor_fog2": dict(rio=(0.215, 0.165, 0.211), vio=None,
+                        radvio=(0.215, 0.165, 0.211), rrxio=(0.628, 0.307, 1.6)),
+    "field1": dict(rio=(14.2, 5.27, 1.78), vio=(2.64, 0.61, 0.671),
+                   radvio=(1.14, 0.548, 1), rrxio=(4.73, 2.06, 0.205)),
     "field2": dict(rio=None, vio=(1.51, 0.66, 0.715),
-                   radvio=(1.35, 1.71, 0.236), rrxio=(2.01, 0.764, 0.588)),
+                   radvio=(2.64, 0.683, 0.38), rrxio=(2.01, 0.764, 0.588)),
 }
 
 # The paper's table (full-length sequences): APE m, RPE@10 m m, drift cm/m; None: ×; "-" where

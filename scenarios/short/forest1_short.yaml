@@ -34,7 +34,7 @@ sensors:
 # the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
-  rio: {status: ok, ape_max_m: 0.69, rpe10_max_m: 0.37, drift_max_cm_per_m: 1.6}  # measured 0.393 / 0.209 / 0.889; paper: works, APE 2.311 RPE 0.128 drift 0.506
+  rio: {status: ok, ape_max_m: 0.7, rpe10_max_m: 0.28, drift_max_cm_per_m: 1.7}  # measured 0.396 / 0.155 / 0.938; paper: works, APE 2.311 RPE 0.128 drift 0.506
   vio: {status: ok, ape_max_m: 0.85, rpe10_max_m: 0.31, drift_max_cm_per_m: 1.7}  # measured 0.482 / 0.177 / 0.945; paper: works, APE 0.722 RPE 0.214 drift 0.312
-  radvio: {status: ok, ape_max_m: 0.37, rpe10_max_m: 0.15, drift_max_cm_per_m: 1.2}  # measured 0.208 / 0.0823 / 0.641; paper: works, APE 0.744 RPE 0.068 drift 0.311
+  radvio: {status: ok, ape_max_m: 0.32, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.82}  # measured 0.182 / 0.0741 / 0.463; paper: works, APE 0.744 RPE 0.068 drift 0.311
   rrxio: {status: ok, ape_max_m: 0.35, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.83}  # measured 0.195 / 0.0801 / 0.474; paper: works, APE 1.335 RPE 0.105 drift 0.187

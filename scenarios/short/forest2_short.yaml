@@ -34,7 +34,7 @@ sensors:
 # the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
-  rio: {status: ok, ape_max_m: 0.63, rpe10_max_m: 0.27, drift_max_cm_per_m: 1.7}  # measured 0.358 / 0.152 / 0.969; paper: works, APE 3.298 RPE 0.193 drift 1.03
+  rio: {status: ok, ape_max_m: 0.57, rpe10_max_m: 0.35, drift_max_cm_per_m: 1.6}  # measured 0.325 / 0.195 / 0.888; paper: works, APE 3.298 RPE 0.193 drift 1.03
   vio: {status: ok, ape_max_m: 0.99, rpe10_max_m: 0.46, drift_max_cm_per_m: 2.1}  # measured 0.562 / 0.261 / 1.16; paper: works, APE 0.861 RPE 0.161 drift 0.277
-  radvio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.5}  # measured 0.105 / 0.0571 / 0.268; paper: works, APE 0.631 RPE 0.089 drift 0.224
+  radvio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.19, drift_max_cm_per_m: 0.54}  # measured 0.116 / 0.107 / 0.307; paper: works, APE 0.631 RPE 0.089 drift 0.224
   rrxio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.5}  # measured 0.123 / 0.053 / 0.255; paper: works, APE 0.7 RPE 0.151 drift 0.256

@@ -34,7 +34,7 @@ sensors:
 # the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
-  rio: {status: ok, ape_max_m: 0.55, rpe10_max_m: 0.24, drift_max_cm_per_m: 1.1}  # measured 0.311 / 0.136 / 0.585; paper: works, APE 2.727 RPE 0.178 drift 0.64
+  rio: {status: ok, ape_max_m: 0.56, rpe10_max_m: 0.25, drift_max_cm_per_m: 0.98}  # measured 0.319 / 0.142 / 0.56; paper: works, APE 2.727 RPE 0.178 drift 0.64
   vio: {status: ok, ape_max_m: 0.94, rpe10_max_m: 0.56, drift_max_cm_per_m: 1.5}  # measured 0.535 / 0.315 / 0.812; paper: works, APE 1.923 RPE 0.513 drift 0.847
-  radvio: {status: ok, ape_max_m: 0.39, rpe10_max_m: 0.18, drift_max_cm_per_m: 0.5}  # measured 0.218 / 0.102 / 0.272; paper: works, APE 1.378 RPE 0.08 drift 0.566
+  radvio: {status: ok, ape_max_m: 0.38, rpe10_max_m: 0.18, drift_max_cm_per_m: 0.5}  # measured 0.215 / 0.0983 / 0.243; paper: works, APE 1.378 RPE 0.08 drift 0.566
   rrxio: {status: ok, ape_max_m: 0.45, rpe10_max_m: 0.17, drift_max_cm_per_m: 0.81}  # measured 0.256 / 0.0932 / 0.46; paper: works, APE 2.186 RPE 0.079 drift 0.9

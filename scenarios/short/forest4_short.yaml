@@ -34,7 +34,7 @@ sensors:
 # the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
-  rio: {status: ok, ape_max_m: 0.48, rpe10_max_m: 0.21, drift_max_cm_per_m: 1.3}  # measured 0.271 / 0.115 / 0.688; paper: works, APE 2.618 RPE 0.201 drift 0.891
+  rio: {status: ok, ape_max_m: 0.51, rpe10_max_m: 0.28, drift_max_cm_per_m: 1.4}  # measured 0.288 / 0.158 / 0.753; paper: works, APE 2.618 RPE 0.201 drift 0.891
   vio: {status: ok, ape_max_m: 0.81, rpe10_max_m: 0.51, drift_max_cm_per_m: 1.5}  # measured 0.46 / 0.287 / 0.841; paper: works, APE 1.844 RPE 0.457 drift 0.415
-  radvio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.16, drift_max_cm_per_m: 0.5}  # measured 0.0938 / 0.0877 / 0.157; paper: works, APE 1.568 RPE 0.135 drift 0.434
+  radvio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.5}  # measured 0.0946 / 0.0494 / 0.192; paper: works, APE 1.568 RPE 0.135 drift 0.434
   rrxio: {status: ok, ape_max_m: 0.3, rpe10_max_m: 0.15, drift_max_cm_per_m: 0.71}  # measured 0.156 / 0.068 / 0.403; paper: works, APE 3.622 RPE 0.118 drift 0.921

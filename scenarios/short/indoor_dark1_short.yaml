@@ -42,7 +42,7 @@ sensors:
 # the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
-  rio: {status: ok, ape_max_m: 0.63, rpe10_max_m: 0.3, drift_max_cm_per_m: 2.4}  # measured 0.359 / 0.168 / 1.35; paper: works, APE 0.371 RPE 0.055 drift 0.205
+  rio: {status: ok, ape_max_m: 0.64, rpe10_max_m: 0.3, drift_max_cm_per_m: 2.4}  # measured 0.363 / 0.17 / 1.37; paper: works, APE 0.371 RPE 0.055 drift 0.205
   vio: {status: ok, ape_max_m: 0.8, rpe10_max_m: 0.6, drift_max_cm_per_m: 0.78}  # measured 0.457 / 0.341 / 0.444; paper: works, APE 0.55 RPE 0.112 drift 0.227
-  radvio: {status: ok, ape_max_m: 0.53, rpe10_max_m: 0.22, drift_max_cm_per_m: 1.8}  # measured 0.301 / 0.124 / 1.02; paper: works, APE 0.476 RPE 0.045 drift 0.22
+  radvio: {status: ok, ape_max_m: 0.53, rpe10_max_m: 0.22, drift_max_cm_per_m: 1.8}  # measured 0.301 / 0.125 / 1.01; paper: works, APE 0.476 RPE 0.045 drift 0.22
   rrxio: {status: ok, ape_max_m: 0.58, rpe10_max_m: 0.23, drift_max_cm_per_m: 2.1}  # measured 0.328 / 0.126 / 1.16; paper: works, APE 0.7 RPE 0.118 drift 0.112

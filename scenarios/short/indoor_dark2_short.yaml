@@ -42,7 +42,7 @@ sensors:
 # the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
-  rio: {status: ok, ape_max_m: 0.42, rpe10_max_m: 0.25, drift_max_cm_per_m: 1.2}  # measured 0.238 / 0.142 / 0.674; paper: works, APE 0.423 RPE 0.056 drift 0.212
+  rio: {status: ok, ape_max_m: 0.42, rpe10_max_m: 0.25, drift_max_cm_per_m: 1.2}  # measured 0.238 / 0.14 / 0.675; paper: works, APE 0.423 RPE 0.056 drift 0.212
   vio: {status: failed}  # measured: fails; paper: fails
-  radvio: {status: ok, ape_max_m: 0.42, rpe10_max_m: 0.25, drift_max_cm_per_m: 1.2}  # measured 0.238 / 0.142 / 0.674; paper: works, APE 0.497 RPE 0.049 drift 0.339
+  radvio: {status: ok, ape_max_m: 0.42, rpe10_max_m: 0.25, drift_max_cm_per_m: 1.2}  # measured 0.238 / 0.14 / 0.675; paper: works, APE 0.497 RPE 0.049 drift 0.339
   rrxio: {status: ok, ape_max_m: 1.3, rpe10_max_m: 0.58, drift_max_cm_per_m: 2.7}  # measured 0.698 / 0.327 / 1.54; paper: fails

@@ -31,7 +31,7 @@ sensors:
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   drift_variant: return_to_start
-  rio: {status: ok, ape_max_m: 0.42, rpe10_max_m: 0.44, return_to_start_max_cm_per_m: 0.63}  # measured 0.239 / 0.248 / 0.356; paper: works, APE - RPE - drift 0.276
+  rio: {status: ok, ape_max_m: 0.43, rpe10_max_m: 0.44, return_to_start_max_cm_per_m: 0.63}  # measured 0.242 / 0.248 / 0.36; paper: works, APE - RPE - drift 0.276
   vio: {status: failed}  # measured: fails; paper: fails
-  radvio: {status: ok, ape_max_m: 0.42, rpe10_max_m: 0.44, return_to_start_max_cm_per_m: 0.63}  # measured 0.239 / 0.248 / 0.356; paper: works, APE - RPE - drift 0.37
+  radvio: {status: ok, ape_max_m: 0.43, rpe10_max_m: 0.44, return_to_start_max_cm_per_m: 0.63}  # measured 0.242 / 0.248 / 0.36; paper: works, APE - RPE - drift 0.37
   rrxio: {status: ok, ape_max_m: 1.3, rpe10_max_m: 0.5, return_to_start_max_cm_per_m: 3.2}  # measured 0.707 / 0.282 / 1.82; paper: fails

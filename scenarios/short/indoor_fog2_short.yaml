@@ -31,7 +31,7 @@ sensors:
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   drift_variant: return_to_start
-  rio: {status: ok, ape_max_m: 0.38, rpe10_max_m: 0.28, return_to_start_max_cm_per_m: 0.5}  # measured 0.216 / 0.158 / 0.215; paper: works, APE - RPE - drift 0.309
+  rio: {status: ok, ape_max_m: 0.38, rpe10_max_m: 0.29, return_to_start_max_cm_per_m: 0.5}  # measured 0.215 / 0.165 / 0.211; paper: works, APE - RPE - drift 0.309
   vio: {status: failed}  # measured: fails; paper: fails
-  radvio: {status: ok, ape_max_m: 0.38, rpe10_max_m: 0.28, return_to_start_max_cm_per_m: 0.5}  # measured 0.216 / 0.158 / 0.215; paper: works, APE - RPE - drift 0.394
+  radvio: {status: ok, ape_max_m: 0.38, rpe10_max_m: 0.29, return_to_start_max_cm_per_m: 0.5}  # measured 0.215 / 0.165 / 0.211; paper: works, APE - RPE - drift 0.394
   rrxio: {status: ok, ape_max_m: 1.1, rpe10_max_m: 0.54, return_to_start_max_cm_per_m: 2.8}  # measured 0.628 / 0.307 / 1.6; paper: fails

@@ -25,10 +25,13 @@ EstimatorSettings withOverrides(const std::string& name, const std::string& text
 TEST(HarnessOdometryConfig, DopplerNoiseAndLimitComeFromTheRadar) {
   DatasetCalibration c = test_support::calibration();
   c.radar->v_max_mps = 5.5;
+  c.radar->az_resolution_deg = 25.0;
+  c.radar->el_resolution_deg = 31.0;
   for (const char* name : {"rio", "vio", "radvio", "rrxio"}) {
     const OdometryConfig o = harnessOdometryConfig(name, c, {});
     EXPECT_EQ(o.radar.doppler.noise_variance, 0.02) << name;  // the simulated sensor's σ², exactly
     EXPECT_EQ(o.radar.doppler.max_unambiguous_speed_mps, 5.5) << name;
+    EXPECT_EQ(o.radar.doppler.angular_resolution_deg, 31.0) << name;  // the coarser axis
     EXPECT_EQ(o.estimator.camera.fx, c.camera->fx) << name;
     EXPECT_TRUE(o.estimator.filter.camera.p_BS_B.isApprox(c.T_BC.p_BS_B)) << name;
     EXPECT_TRUE(o.estimator.filter.radar.q_BS.isApprox(c.T_BR.q_BS)) << name;

@@ -53,7 +53,8 @@ TEST(RadarFusionConfig, ReadsYamlInDegreesAndRejectsUnknownKeys) {
   config::Diagnostics diag("radar.yaml");
   const YAML::Node root = config::parseYamlString(
       "mode: ego_velocity\ndoppler:\n  azimuth_max_deg: 45\n  noise_variance: 0.02\n"
-      "  gate_recovery: false\n  max_unambiguous_speed_mps: 8.5\n"
+      "  gate_recovery: false\n  max_unambiguous_speed_mps: 8.5\n  angular_resolution_deg: 29\n"
+      "extrinsics_excitation: {min_bearing_spread: 0.1, window_scans: 4}\n"
       "voxel_map:\n  leaf_m: 0.5\n",
       diag);
   RadarFusionConfig c;
@@ -66,20 +67,26 @@ TEST(RadarFusionConfig, ReadsYamlInDegreesAndRejectsUnknownKeys) {
   EXPECT_DOUBLE_EQ(c.doppler.noise_variance, 0.02);
   EXPECT_FALSE(c.doppler.gate_recovery);
   EXPECT_DOUBLE_EQ(c.doppler.max_unambiguous_speed_mps, 8.5);
+  EXPECT_DOUBLE_EQ(c.doppler.angular_resolution_deg, 29.0);
+  EXPECT_DOUBLE_EQ(c.extrinsics_excitation.min_bearing_spread, 0.1);
+  EXPECT_EQ(c.extrinsics_excitation.window_scans, 4);
   EXPECT_DOUBLE_EQ(c.voxel_map.leaf_m, 0.5);
 
   config::Diagnostics bad("radar.yaml");
   const YAML::Node broken = config::parseYamlString(
-      "mode: lidar\ndoppler:\n  azimuth_max_rad: 1.0\n  noise_variance: -1\n", bad);
+      "mode: lidar\ndoppler:\n  azimuth_max_rad: 1.0\n  noise_variance: -1\n"
+      "extrinsics_excitation: {min_bearing_spread: 2}\n",
+      bad);
   config::MapReader rb(broken, "radar", bad);
   readRadarFusionConfig(rb, c);
   rb.finish();
-  ASSERT_EQ(bad.issues().size(), 3u);
+  ASSERT_EQ(bad.issues().size(), 4u);
   std::string all;
   for (const auto& issue : bad.issues()) all += issue.str() + "\n";
   EXPECT_NE(all.find("radar.mode"), std::string::npos) << all;
   EXPECT_NE(all.find("azimuth_max_rad"), std::string::npos) << all;
   EXPECT_NE(all.find("radar.doppler.noise_variance"), std::string::npos) << all;
+  EXPECT_NE(all.find("radar.extrinsics_excitation.min_bearing_spread"), std::string::npos) << all;
 }
 
 TEST(RadarFusion, SparseScanStillUpdatesRadvioButRrxioRejectsIt) {

@@ -118,7 +118,8 @@ TEST(RadarInertialRun, RadarRotationConvergesFromEightyDegreesAboutRadarY) {
         std::printf(" %.2f", e);
       }
     }
-    std::printf(" %.2f\n", r.final_rotation_error_deg);
+    std::printf(" %.2f (extrinsics held in %ld of %ld scans)\n", r.final_rotation_error_deg,
+                r.counters.scans_extrinsics_held, r.counters.scans);
     EXPECT_LT(r.final_rotation_error_deg, 5.0) << "seed " << seed;
     converged += r.final_rotation_error_deg < 2.0;
     if (seed == 23) {

@@ -2,6 +2,7 @@
 // configuration, fed every message, its outputs collected as the configuration's trajectory.
 #include "estimator_run.h"
 
+#include <algorithm>
 #include <deque>
 #include <filesystem>
 #include <map>
@@ -146,6 +147,9 @@ estimator::radar::OdometryConfig harnessOdometryConfig(const std::string& name,
   if (calibration.radar) {
     const std::optional<double>& sigma = calibration.radar->doppler_noise_std_mps;
     if (sigma) config.radar.doppler.noise_variance = *sigma * *sigma;
+    // the bearing-noise term of the Doppler update, from the radar's stated angular resolution
+    config.radar.doppler.angular_resolution_deg =
+        std::max(calibration.radar->az_resolution_deg, calibration.radar->el_resolution_deg);
     // the recovery's aliasing guard needs the radar's Doppler limit
     config.radar.doppler.max_unambiguous_speed_mps = calibration.radar->v_max_mps;
   }

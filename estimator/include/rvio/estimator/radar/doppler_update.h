@@ -5,17 +5,17 @@
 //   H         non-zero only on δv_B, δb_g and, when the radar block is in the state,
 //             δp_BR_B, δθ_BR (state_layout.h)
 //   noise     R = noise_variance (0.002 m²/s², σ ≈ 0.045 m/s, the TI IWR6843 value)
-//             + σ_μ² |v̂_R − (μᵀv̂_R) μ|²     (bearing noise, our addition, off by default)
+//             + σ_μ² |v̂_R − (μᵀv̂_R) μ|²     (bearing noise, our addition; 0 when the resolution is 0)
 //             σ_μ² = sin²(angular_resolution) / (2 SNR)   (SNR linear, from the point's snr_db)
 //   The bearing term: h depends on the bearing, which the radar measures with an error of
 //   σ_μ ≈ resolution / √(2 SNR) (the angle estimate's Cramér–Rao scale); a bearing error δμ ⊥ μ
 //   moves h by −δμᵀ v_R, so its variance is σ_μ² times the squared velocity across the ray,
 //   evaluated at the prior (v̂_R). A weak point 29° resolution at 12 dB (σ_μ ≈ 0.086) errs by
 //   ≈ 0.3 m/s at 4 m/s crossing speed, a 20 dB point by 0.14: one variance for all points (the
-//   paper's) overweights the weak ones and underweights the strong ones. Measured on replays
-//   (extrinsics held over grass): forest1 APE rio 0.81 → 0.56 m, radvio 0.25 → 0.21 m (with
-//   noise_variance 0.005), but no better in the field sweeps (radvio at 4 m/s 1.14 → 1.91 m),
-//   so it stays off.
+//   paper's) overweights the weak ones and underweights the strong ones. The harness sets
+//   angular_resolution_deg from the radar's stated resolution (radar.yaml). Measured on replays
+//   with the excitation gate (extrinsics_excitation.h): over 14 field crops radvio is lost in 1
+//   without the term (field2_short) and in none with it; forest1–4 mean APE 0.242 m either way.
 //   gate      ν² / S > chi2_gate (6.63, χ² 1 DoF at 99 %) rejects the point
 //   iterate   e_{i+1} = K_i (H_i e_i − r(x̂ ⊞ e_i)) until |e_{i+1} − e_i| < stop_norm (≤ 10 times)
 //

@@ -8,8 +8,16 @@
 // rotation, δh = (μ × v_R)ᵀ δθ being linear in μ. Such errors are physical: the angle estimate
 // is noisy (σ ≈ resolution / √(2 SNR)), so given the reported bearing the true one lies towards
 // the middle of the ground's narrow bearing distribution (errors in variables), and unresolved
-// returns of one range–Doppler cell merge. Fusing those scans walked the rotation 10–22° off in
-// 30 s over grass and lost radvio at 4 and 6 m/s; holding it, radvio held at every speed.
+// returns of one range–Doppler cell merge. Fusing those scans walks the rotation 10–22° off in
+// 30 s over grass.
+//
+// Measured on replays of 14 field crops (field1's path at 2–12 m/s and at ground reflectivity
+// 0.3–0.01, field1_short, field2_short; radvio, the harness's bearing noise, doppler_update.h):
+// radvio lost in 3 with the gate off, in none with it on; forest1–4 and indoor_dark1 unchanged
+// within run-to-run spread (forest mean APE 0.239 → 0.242 m, RPE 0.072 → 0.079 m), and the 80°
+// rotation prior still converges (forest1: 1.25° at 10 s, 0.41° final). A threshold of 0.2 held
+// 10–40 % of the scans of test/support's synthetic radar-inertial world (σ₂ 0.15–0.2), where
+// holding a rotation still 80° off stopped 3 of 8 seeds from converging: 0.15 holds none there.
 //
 // Measure: σ₂ = √λ₂, λ₂ the second largest eigenvalue of the covariance of the scan's unit
 // bearings (the points the Doppler pre-filter accepts; sine units ≈ radians, 0 below 3 points).
@@ -27,7 +35,7 @@
 namespace rvio::estimator::radar {
 
 struct ExtrinsicsExcitationConfig {
-  double min_bearing_spread = 0.2;  ///< median σ₂ that lets a scan update the extrinsics
+  double min_bearing_spread = 0.15;  ///< median σ₂ that lets a scan update the extrinsics
   int window_scans = 10;             ///< scans in the median (1 s of a 10 Hz radar)
 };
 
