@@ -1,9 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <stdexcept>
-
 #include <opencv2/features2d.hpp>
+#include <stdexcept>
 
 #include "rvio/estimator/vision/image_pyramid.h"
 #include "rvio/estimator/vision/patch.h"
@@ -154,4 +153,53 @@ TEST(ImagePyramid, FastCornersAreCvFastOnTheLevelComputedOncePerLevelAndThreshol
   EXPECT_NE(pyr.fastCorners(1, 5).size(), copy.fastCorners(1, 5).size());
   EXPECT_THROW(pyr.fastCorners(3, 5), std::out_of_range);
   EXPECT_THROW(ImagePyramid().fastCorners(0, 5), std::out_of_range);
+}
+
+namespace {
+
+/// Keys cubic convolution (a = -0.5) written as a kernel of the distance: the definition the
+/// sampler's per-fraction weights implement.
+double keys(double s) {
+  s = std::abs(s);
+  if (s < 1.0) return 1.5 * s * s * s - 2.5 * s * s + 1.0;
+  if (s < 2.0) return -0.5 * s * s * s + 2.5 * s * s - 4.0 * s + 2.0;
+  return 0.0;
+}
+
+double interpolate(const cv::Mat& img, double x, double y) {
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  double v = 0.0;
+  for (int r = y0 - 1; r <= y0 + 2; ++r) {
+    for (int c = x0 - 1; c <= x0 + 2; ++c) v += keys(x - c) * keys(y - r) * img.at<uchar>(r, c);
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST(VisionPatch, SamplesAreTheCubicConvolutionAtTheWarpedGrid) {
+  using rvio::estimator::vision::kPatchSize;
+  using rvio::estimator::vision::patchOffset;
+  cv::Mat img(120, 160, CV_8UC1);
+  cv::randu(img, 0, 255);
+  ImagePyramid pyr;
+  pyr.build(img, 2);
+  Eigen::Matrix2d tilted;
+  tilted << 1.1, 0.2, -0.15, 0.9;
+  for (const Eigen::Vector2d& c : {Eigen::Vector2d(40, 30), Eigen::Vector2d(40.3, 30.7)}) {
+    for (const Eigen::Matrix2d& w : {Eigen::Matrix2d(Eigen::Matrix2d::Identity()), tilted}) {
+      const MultilevelPatch p = MultilevelPatch::extractLevels(pyr, c, 0, 1, w);
+      for (int l = 0; l <= 1; ++l) {
+        ASSERT_TRUE(p.isValid(l));
+        for (int i = 0; i < kPatchSize; ++i) {
+          for (int j = 0; j < kPatchSize; ++j) {
+            const Eigen::Vector2d at =
+                pyr.toLevel(c, l) + w * Eigen::Vector2d(patchOffset(j), patchOffset(i));
+            EXPECT_NEAR(p.level(l).intensity[i * kPatchSize + j],
+                        interpolate(pyr.level(l), at.x(), at.y()), 2e-3);
+          }
+        }
+      }
+    }
+  }
 }

@@ -40,6 +40,9 @@ void sampleTranslated(const cv::Mat& image, double x_first, double y_first, int 
   }
 }
 
+/// Affine grid: every sample has its own fractions. In two passes so the compiler can vectorise
+/// the position and weight arithmetic over the samples (the same float operations, per sample, as
+/// one sample at a time): positions and weights first, then the 16 taps per sample.
 void sampleWarped(const cv::Mat& image,
                   const Eigen::Vector2d& centre,
                   const Eigen::Matrix2d& warp,
@@ -48,24 +51,40 @@ void sampleWarped(const cv::Mat& image,
   const double half = 0.5 * (n - 1);
   const uchar* data = image.data;
   const size_t step = image.step[0];
+  constexpr int kMax = kMaxGrid * kMaxGrid;
+  float tx[kMax], ty[kMax];
+  int x0[kMax], y0[kMax];
   for (int i = 0; i < n; ++i) {
     const double dy = i - half;
     for (int j = 0; j < n; ++j) {
       const double dx = j - half;
       const double x = centre.x() + warp(0, 0) * dx + warp(0, 1) * dy;
       const double y = centre.y() + warp(1, 0) * dx + warp(1, 1) * dy;
-      const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);  // x, y >= 1
-      float wx[4], wy[4];
-      cubicWeights(static_cast<float>(x - x0), wx);
-      cubicWeights(static_cast<float>(y - y0), wy);
-      const uchar* base = data + (y0 - 1) * step + (x0 - 1);
-      float v = 0.0f;
-      for (int r = 0; r < 4; ++r) {
-        const uchar* row = base + r * step;
-        v += wy[r] * (wx[0] * row[0] + wx[1] * row[1] + wx[2] * row[2] + wx[3] * row[3]);
-      }
-      out[i * n + j] = v;
+      const int k = i * n + j;
+      x0[k] = static_cast<int>(x);  // x, y >= 1
+      y0[k] = static_cast<int>(y);
+      tx[k] = static_cast<float>(x - x0[k]);
+      ty[k] = static_cast<float>(y - y0[k]);
     }
+  }
+  const int count = n * n;
+  float wx[4][kMax], wy[4][kMax];
+  for (int k = 0; k < count; ++k) {
+    float w[4];
+    cubicWeights(tx[k], w);
+    for (int c = 0; c < 4; ++c) wx[c][k] = w[c];
+    cubicWeights(ty[k], w);
+    for (int c = 0; c < 4; ++c) wy[c][k] = w[c];
+  }
+  for (int k = 0; k < count; ++k) {
+    const uchar* base = data + (y0[k] - 1) * step + (x0[k] - 1);
+    float v = 0.0f;
+    for (int r = 0; r < 4; ++r) {
+      const uchar* row = base + r * step;
+      v += wy[r][k] *
+           (wx[0][k] * row[0] + wx[1][k] * row[1] + wx[2][k] * row[2] + wx[3][k] * row[3]);
+    }
+    out[k] = v;
   }
 }
 
