@@ -228,3 +228,29 @@ TEST(FilterState, ApplyingEveryFeatureDeltaAndTheRestEqualsBoxPlus) {
   }
   EXPECT_EQ(y.features[3].inv_distance, x.features[3].inv_distance);  // slot 3 inactive: untouched
 }
+
+TEST(IekfUpdate, UpdatingIntoAnotherStateEqualsTheInPlaceUpdateAndKeepsThePrior) {
+  const FilterState before = randomState(4, false, 17);
+  Eigen::Matrix<double, 2, 6> a;
+  a << 1, 0, 0.2, 0.5, 0, 0, 0, 1, 1, 0, 0.3, -1;
+  IekfOptions o;
+  o.chi2_threshold = 0.0;
+  o.initial_delta = 0.01 * VecX::Random(before.layout.dim());
+  FilterState in_place = before;
+  const UpdateResult res_in_place = iekfUpdate(in_place, 0.01 * MatX::Identity(2, 2),
+                                               linearMeasurement(a, Vec2(0.3, -0.4)), o);
+  FilterState posterior;
+  const UpdateResult res = iekfUpdate(before, posterior, 0.01 * MatX::Identity(2, 2),
+                                      linearMeasurement(a, Vec2(0.3, -0.4)), o);
+  ASSERT_EQ(res.status, UpdateStatus::kAccepted);
+  EXPECT_EQ(res.delta, res_in_place.delta);
+  expectIdentical(posterior, in_place);
+  // a gated update leaves the posterior alone
+  FilterState untouched;
+  o.chi2_threshold = 1e-12;
+  EXPECT_EQ(iekfUpdate(before, untouched, 0.01 * MatX::Identity(2, 2),
+                       linearMeasurement(a, Vec2(30.0, -40.0)), o)
+                .status,
+            UpdateStatus::kGated);
+  EXPECT_EQ(untouched.P.size(), 0);
+}

@@ -44,10 +44,24 @@ struct BlockScratch {
 /// P ← J P Jᵀ restricted to the N rows and columns at `at` (J identity elsewhere).
 template <int N>
 void applyBlock(MatX& P, int at, const Eigen::Matrix<double, N, N>& j, BlockScratch<N>& t) {
-  t.rows.noalias() = j * P.middleRows<N>(at);
-  P.middleRows<N>(at) = t.rows;
-  t.cols.noalias() = P.middleCols<N>(at) * j.transpose();
-  P.middleCols<N>(at) = t.cols;
+  if constexpr (N == 2) {
+    // in place: a two-term sum is a0 + a1 in every Eigen product kernel, so these are its bits
+    for (Eigen::Index c = 0; c < P.cols(); ++c) {
+      const double a = P(at, c), b = P(at + 1, c);
+      P(at, c) = j(0, 0) * a + j(0, 1) * b;
+      P(at + 1, c) = j(1, 0) * a + j(1, 1) * b;
+    }
+    for (Eigen::Index r = 0; r < P.rows(); ++r) {
+      const double a = P(r, at), b = P(r, at + 1);
+      P(r, at) = a * j(0, 0) + b * j(0, 1);
+      P(r, at + 1) = a * j(1, 0) + b * j(1, 1);
+    }
+  } else {
+    t.rows.noalias() = j * P.middleRows<N>(at);
+    P.middleRows<N>(at) = t.rows;
+    t.cols.noalias() = P.middleCols<N>(at) * j.transpose();
+    P.middleCols<N>(at) = t.cols;
+  }
 }
 
 }  // namespace
@@ -71,10 +85,19 @@ void applyReset(const FilterState& prior, const VecX& delta, MatX& P) {
   }
 }
 
-UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction& h,
+UpdateResult iekfUpdate(FilterState& x,
+                        const MatX& R,
+                        const MeasurementFunction& h,
+                        const IekfOptions& options) {
+  return iekfUpdate(x, x, R, h, options);
+}
+
+UpdateResult iekfUpdate(const FilterState& prior,
+                        FilterState& posterior,
+                        const MatX& R,
+                        const MeasurementFunction& h,
                         const IekfOptions& options) {
   UpdateResult result;
-  const FilterState& prior = x;
   const MatX& P = prior.P;
   // The mean only: the iterations must not copy the covariance.
   FilterState mean;
@@ -121,8 +144,8 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
     if (span.width == 0) {
       pht.setZero(P.rows(), H.rows());
     } else {
-      pht.noalias() = P.middleCols(span.first, span.width) *
-                      H.middleCols(span.first, span.width).transpose();
+      pht.noalias() =
+          P.middleCols(span.first, span.width) * H.middleCols(span.first, span.width).transpose();
     }
     MatX s = R;
     if (span.width > 0) {
@@ -133,9 +156,10 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
       result.status = UpdateStatus::kNumericFailure;
       return result;
     }
-    const VecX nu = span.width > 0 ? VecX(r - H.middleCols(span.first, span.width) *
-                                                    e_i.segment(span.first, span.width))
-                                    : r;
+    const VecX nu =
+        span.width > 0
+            ? VecX(r - H.middleCols(span.first, span.width) * e_i.segment(span.first, span.width))
+            : r;
     result.mahalanobis2 = nu.dot(s_llt.solve(nu));
     const VecX e_next = -pht * s_llt.solve(nu);
     const double step = (e_next - e_i).norm();
@@ -176,7 +200,7 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
   applyReset(prior, e_i, p_new);
   xi.P = std::move(p_new);
   xi.symmetrize();
-  x = std::move(xi);
+  posterior = std::move(xi);  // last: `posterior` may be `prior`
   result.delta = e_i;
   result.status = UpdateStatus::kAccepted;
   return result;

@@ -153,8 +153,8 @@ ImageUpdateCounts updateImage(FilterState& x, std::vector<FeatureTrack>& tracks,
       std::optional<Vec2> best_px;
       for (const VecX& seed : seeds) {
         opt.initial_delta = seed;
-        FilterState candidate = x;
-        const UpdateResult res = iekfUpdate(candidate, R, h, opt);
+        FilterState candidate;
+        const UpdateResult res = iekfUpdate(x, candidate, R, h, opt);
         if (res.status != UpdateStatus::kAccepted) {
           if (res.status == UpdateStatus::kGated) worst = res.status;
           continue;

@@ -1,6 +1,7 @@
 #include "sampling.h"
 
 #include <cmath>
+#include <type_traits>
 
 namespace rvio::estimator::vision::detail {
 namespace {
@@ -17,7 +18,11 @@ inline void cubicWeights(float t, float* w) {
 }
 
 /// Translation only: every sample has the same fractions, so filter rows then columns.
-void sampleTranslated(const cv::Mat& image, double x_first, double y_first, int n, float* out) {
+/// kN > 0 fixes n at compile time (the loops then unroll and vectorise; same operations).
+template <int kN>
+void sampleTranslated(
+    const cv::Mat& image, double x_first, double y_first, int n_given, float* out) {
+  const int n = kN > 0 ? kN : n_given;
   const int x0 = static_cast<int>(std::floor(x_first));
   const int y0 = static_cast<int>(std::floor(y_first));
   float wx[4], wy[4];
@@ -42,12 +47,14 @@ void sampleTranslated(const cv::Mat& image, double x_first, double y_first, int 
 
 /// Affine grid: every sample has its own fractions. In two passes so the compiler can vectorise
 /// the position and weight arithmetic over the samples (the same float operations, per sample, as
-/// one sample at a time): positions and weights first, then the 16 taps per sample.
+/// one sample at a time): positions and weights first, then the 16 taps per sample. kN as above.
+template <int kN>
 void sampleWarped(const cv::Mat& image,
                   const Eigen::Vector2d& centre,
                   const Eigen::Matrix2d& warp,
-                  int n,
+                  int n_given,
                   float* out) {
+  const int n = kN > 0 ? kN : n_given;
   const double half = 0.5 * (n - 1);
   const uchar* data = image.data;
   const size_t step = image.step[0];
@@ -113,10 +120,22 @@ bool sampleGrid(const cv::Mat& image,
                 float* out) {
   if (!gridFits(image, centre, warp, n)) return false;
   const double half = 0.5 * (n - 1);
-  if (warp == Eigen::Matrix2d::Identity()) {
-    sampleTranslated(image, centre.x() - half, centre.y() - half, n, out);
+  const bool translated = warp == Eigen::Matrix2d::Identity();
+  // the patch (6) and the bordered patch (8) sizes get loops of fixed length
+  auto sample = [&](auto fixed) {
+    constexpr int kN = decltype(fixed)::value;
+    if (translated) {
+      sampleTranslated<kN>(image, centre.x() - half, centre.y() - half, n, out);
+    } else {
+      sampleWarped<kN>(image, centre, warp, n, out);
+    }
+  };
+  if (n == 8) {
+    sample(std::integral_constant<int, 8>());
+  } else if (n == 6) {
+    sample(std::integral_constant<int, 6>());
   } else {
-    sampleWarped(image, centre, warp, n, out);
+    sample(std::integral_constant<int, 0>());
   }
   return true;
 }

@@ -60,6 +60,10 @@ struct UpdateResult {
 /// Updates `x` (mean and covariance) in place; `x` is untouched unless the result is accepted.
 UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction& h,
                         const IekfOptions& options);
+/// The same update of `prior` written to `posterior` (only if accepted; it may be `prior`): a
+/// search over several seeds keeps its prior without copying it, covariance included, per seed.
+UpdateResult iekfUpdate(const FilterState& prior, FilterState& posterior, const MatX& R,
+                        const MeasurementFunction& h, const IekfOptions& options);
 
 /// P ← J P Jᵀ with the block-diagonal reset Jacobian of a correction `delta` applied to `prior`.
 void applyReset(const FilterState& prior, const VecX& delta, MatX& P);
