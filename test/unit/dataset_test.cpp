@@ -7,6 +7,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <regex>
 
+#include <libdeflate.h>
+
+#include "../../sim/src/stream/gray_png_decoder.h"  // private; its row filters tested directly
 #include "rvio/sim/dataset.h"
 #include "support/dataset_fixture.h"
 
@@ -234,6 +237,77 @@ TEST(Dataset, ImagesDecodeExactlyAsOpenCvReadsThem) {
           << "setting " << k << ", image " << i;
     }
   }
+}
+
+namespace {
+
+void appendBe32(std::vector<uint8_t>& out, uint32_t v) {
+  for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<uint8_t>(v >> s));
+}
+
+void appendChunk(std::vector<uint8_t>& out, const char* type, const std::vector<uint8_t>& data) {
+  appendBe32(out, static_cast<uint32_t>(data.size()));
+  const size_t at = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data.begin(), data.end());
+  appendBe32(out, libdeflate_crc32(0, out.data() + at, data.size() + 4));
+}
+
+/// An 8-bit grayscale PNG whose every row carries the filter type `filter` (PNG spec §9.2),
+/// built by hand: encoders choose their filters themselves.
+std::vector<uint8_t> grayPngWithFilter(const cv::Mat& image, uint8_t filter) {
+  std::vector<uint8_t> raw;
+  for (int y = 0; y < image.rows; ++y) {
+    raw.push_back(filter);
+    for (int x = 0; x < image.cols; ++x) {
+      const int left = x ? image.at<uint8_t>(y, x - 1) : 0;
+      raw.push_back(static_cast<uint8_t>(image.at<uint8_t>(y, x) - (filter == 1 ? left : 0)));
+    }
+  }
+  libdeflate_compressor* c = libdeflate_alloc_compressor(6);
+  std::vector<uint8_t> z(libdeflate_zlib_compress_bound(c, raw.size()));
+  z.resize(libdeflate_zlib_compress(c, raw.data(), raw.size(), z.data(), z.size()));
+  libdeflate_free_compressor(c);
+  std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::vector<uint8_t> ihdr;
+  appendBe32(ihdr, image.cols);
+  appendBe32(ihdr, image.rows);
+  ihdr.insert(ihdr.end(), {8, 0, 0, 0, 0});
+  appendChunk(png, "IHDR", ihdr);
+  appendChunk(png, "IDAT", z);
+  appendChunk(png, "IEND", {});
+  return png;
+}
+
+}  // namespace
+
+// The Sub filter's running sum is undone 16 bytes at a time plus a scalar tail: rows shorter than,
+// equal to and longer than one block, and not a multiple of it, must decode to the pixels.
+TEST(Dataset, SubFilteredRowsOfEveryWidthDecodeExactly) {
+  cv::RNG rng(11);
+  rvio::sim::dataset::GrayPngDecoder decoder;
+  for (int width : {1, 7, 15, 16, 17, 31, 32, 33, 720, 723}) {
+    cv::Mat image(5, width, CV_8UC1);
+    rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+    for (uint8_t filter : {0, 1}) {
+      const std::vector<uint8_t> png = grayPngWithFilter(image, filter);
+      std::string why;
+      const cv::Mat got = decoder.decode(png.data(), png.size(), why);
+      ASSERT_FALSE(got.empty()) << why;
+      EXPECT_EQ(cv::norm(got, image, cv::NORM_INF), 0.0) << "width " << width;
+      const cv::Mat opencv = cv::imdecode(png, cv::IMREAD_UNCHANGED);
+      EXPECT_EQ(cv::norm(opencv, image, cv::NORM_INF), 0.0) << "width " << width;
+    }
+  }  // a file larger than the reader's first buffer (64 kB) is read whole
+  cv::Mat noise(300, 400, CV_8UC1);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+  const std::string path = freshDir("png_large") + "/noise.png";
+  ASSERT_TRUE(cv::imwrite(path, noise));
+  ASSERT_GT(std::filesystem::file_size(path), 100'000u);
+  std::string why;
+  const cv::Mat got = decoder.read(path, why);
+  ASSERT_FALSE(got.empty()) << why;
+  EXPECT_EQ(cv::norm(got, noise, cv::NORM_INF), 0.0);
 }
 
 TEST(Dataset, CorruptImageDataIsAnError) {

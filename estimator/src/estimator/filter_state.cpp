@@ -1,5 +1,7 @@
 #include "rvio/estimator/state/filter_state.h"
 
+#include <algorithm>
+
 namespace rvio::estimator {
 
 namespace {
@@ -71,13 +73,19 @@ void FilterState::resetFeatureCovariance(int i, double bearing_var, double inv_d
 }
 
 void FilterState::symmetrize() {
-  // In place, each pair once: the same 0.5 (a + b) as 0.5 (P + Pᵀ) without a temporary.
+  // In place, each pair once: the same 0.5 (a + b) as 0.5 (P + Pᵀ) without a temporary; in
+  // 16 x 16 tiles so the transposed side stays in cache.
+  constexpr Eigen::Index kTile = 16;
   const Eigen::Index n = P.rows();
-  for (Eigen::Index c = 0; c < n; ++c) {
-    for (Eigen::Index r = c + 1; r < n; ++r) {
-      const double v = 0.5 * (P(r, c) + P(c, r));
-      P(r, c) = v;
-      P(c, r) = v;
+  for (Eigen::Index c0 = 0; c0 < n; c0 += kTile) {
+    for (Eigen::Index r0 = c0; r0 < n; r0 += kTile) {
+      for (Eigen::Index c = c0; c < std::min(c0 + kTile, n); ++c) {
+        for (Eigen::Index r = std::max(r0, c + 1); r < std::min(r0 + kTile, n); ++r) {
+          const double v = 0.5 * (P(r, c) + P(c, r));
+          P(r, c) = v;
+          P(c, r) = v;
+        }
+      }
     }
   }
 }

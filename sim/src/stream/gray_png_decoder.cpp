@@ -2,6 +2,10 @@
 
 #include <libdeflate.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -23,6 +27,32 @@ uint8_t paeth(int a, int b, int c) {
   return static_cast<uint8_t>(pa <= pb && pa <= pc ? a : (pb <= pc ? b : c));
 }
 
+/// PNG's Sub filter reversed: out[x] = in[x] + out[x - 1] (mod 256), a running byte sum. With
+/// SSE2, 16 bytes at a time: a prefix sum within the register in four shifted adds, plus the last
+/// byte of the block before (the same sums: addition mod 256 is associative).
+void unfilterSub(const uint8_t* in, uint8_t* out, int width) {
+  int x = 0;
+  uint8_t left = 0;
+#if defined(__SSE2__)
+  __m128i carry = _mm_setzero_si128();  // the previous block's last byte in every lane
+  for (; x + 16 <= width; x += 16) {
+    __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(in + x));
+    v = _mm_add_epi8(v, _mm_slli_si128(v, 1));
+    v = _mm_add_epi8(v, _mm_slli_si128(v, 2));
+    v = _mm_add_epi8(v, _mm_slli_si128(v, 4));
+    v = _mm_add_epi8(v, _mm_slli_si128(v, 8));
+    v = _mm_add_epi8(v, carry);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + x), v);
+    __m128i last = _mm_srli_si128(v, 15);  // byte 15 to lane 0, then to all 16
+    last = _mm_unpacklo_epi8(last, last);
+    last = _mm_shufflelo_epi16(last, 0);
+    carry = _mm_shuffle_epi32(last, 0);
+  }
+  if (x > 0) left = out[x - 1];
+#endif
+  for (; x < width; ++x) out[x] = left = static_cast<uint8_t>(in[x] + left);
+}
+
 /// Reverses the filter of one row (PNG spec §9.2, one byte per pixel). `up` is null on the first
 /// row (the row above counts as zeros). Returns false for an unknown filter type.
 bool unfilterRow(uint8_t type, const uint8_t* in, const uint8_t* up, uint8_t* out, int width) {
@@ -30,11 +60,9 @@ bool unfilterRow(uint8_t type, const uint8_t* in, const uint8_t* up, uint8_t* ou
     case 0:
       std::memcpy(out, in, width);
       return true;
-    case 1: {
-      uint8_t left = 0;
-      for (int x = 0; x < width; ++x) out[x] = left = static_cast<uint8_t>(in[x] + left);
+    case 1:
+      unfilterSub(in, out, width);
       return true;
-    }
     case 2:
       if (!up) {
         std::memcpy(out, in, width);
@@ -74,16 +102,18 @@ cv::Mat GrayPngDecoder::read(const std::string& path, std::string& why) {
     why = "cannot be opened";
     return {};
   }
-  file_.clear();
-  uint8_t block[1 << 16];
-  for (size_t n; (n = std::fread(block, 1, sizeof block, f.get())) > 0;) {
-    file_.insert(file_.end(), block, block + n);
+  // straight into the buffer kept from the last frame (grown when a file does not fit)
+  if (file_.size() < (1 << 16)) file_.resize(1 << 16);
+  size_t size = 0;
+  for (size_t n; (n = std::fread(file_.data() + size, 1, file_.size() - size, f.get())) > 0;) {
+    size += n;
+    if (size == file_.size()) file_.resize(2 * size);
   }
   if (std::ferror(f.get())) {
     why = "cannot be read";
     return {};
   }
-  return decode(file_.data(), file_.size(), why);
+  return decode(file_.data(), size, why);
 }
 
 cv::Mat GrayPngDecoder::decode(const uint8_t* png, size_t size, std::string& why) {
