@@ -254,3 +254,18 @@ TEST(IekfUpdate, UpdatingIntoAnotherStateEqualsTheInPlaceUpdateAndKeepsThePrior)
             UpdateStatus::kGated);
   EXPECT_EQ(untouched.P.size(), 0);
 }
+
+TEST(IekfUpdate, CovarianceAfterAnUpdateIsTheBitsOfTheEigenExpression) {
+  // The hand-written P − K (P Hᵀ)ᵀ for one and two rows must be Eigen's GEMM result bit for bit
+  // (the estimates stay the same); sizes of the vision (96), radar (102) layouts and odd ones.
+  for (int n : {7, 21, 96, 102}) {
+    for (int m : {1, 2, 3}) {
+      const MatX a = MatX::Random(n, n);
+      const MatX P = a * a.transpose();
+      const MatX pht = MatX::Random(n, m);
+      const MatX K = 0.1 * MatX::Random(n, m);
+      const MatX expected = P - K * pht.transpose();
+      EXPECT_EQ(covarianceAfterUpdate(P, K, pht), expected) << n << " x " << m;
+    }
+  }
+}

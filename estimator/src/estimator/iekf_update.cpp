@@ -66,6 +66,25 @@ void applyBlock(MatX& P, int at, const Eigen::Matrix<double, N, N>& j, BlockScra
 
 }  // namespace
 
+MatX covarianceAfterUpdate(const MatX& P, const MatX& K, const MatX& pht) {
+  const Eigen::Index m = K.cols();
+  if (m < 1 || m > 2) return P - K * pht.transpose();
+  const Eigen::Index n = P.rows();
+  MatX out(n, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double b0 = pht(j, 0);
+    if (m == 1) {
+      for (Eigen::Index i = 0; i < n; ++i) out(i, j) = P(i, j) + (0.0 + K(i, 0) * b0) * -1.0;
+      continue;
+    }
+    const double b1 = pht(j, 1);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      out(i, j) = P(i, j) + ((0.0 + K(i, 0) * b0) + K(i, 1) * b1) * -1.0;
+    }
+  }
+  return out;
+}
+
 void applyReset(const FilterState& prior, const VecX& delta, MatX& P) {
   using L = StateLayout;
   const StateLayout& l = prior.layout;
@@ -195,7 +214,7 @@ UpdateResult iekfUpdate(const FilterState& prior,
     ikh.diagonal().array() += 1.0;
     p_new = ikh * P * ikh.transpose() + k * R * k.transpose();
   } else {
-    p_new = P - k * pht.transpose();
+    p_new = covarianceAfterUpdate(P, k, pht);
   }
   applyReset(prior, e_i, p_new);
   xi.P = std::move(p_new);

@@ -65,6 +65,12 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
 UpdateResult iekfUpdate(const FilterState& prior, FilterState& posterior, const MatX& R,
                         const MeasurementFunction& h, const IekfOptions& options);
 
+/// P − K (P Hᵀ)ᵀ, the covariance after an update (before the reset). For m ≤ 2 measurement rows
+/// (an image patch, a radar point) element by element in the order of Eigen's GEMM kernel at a
+/// depth below its 8-step unrolling: an accumulator from 0 adding the m products in turn, then
+/// C + (−1)·acc. The same bits as `P - K * pht.transpose()`, without packing the operands.
+MatX covarianceAfterUpdate(const MatX& P, const MatX& K, const MatX& pht);
+
 /// P ← J P Jᵀ with the block-diagonal reset Jacobian of a correction `delta` applied to `prior`.
 void applyReset(const FilterState& prior, const VecX& delta, MatX& P);
 
