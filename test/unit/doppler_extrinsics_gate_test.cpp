@@ -174,6 +174,46 @@ TEST(DopplerExtrinsicsGate, HeldExtrinsicsStayPutEvenWhenCorrelatedAndPStaysPosi
   EXPECT_LT(velocityTrace(x), velocityTrace(before));
 }
 
+// With correlated extrinsics the held update is the Schmidt filter: the other states get the
+// optimal Kalman update of the model with the extrinsic blocks zeroed (same gain, same S), only
+// the extrinsic rows of the gain are dropped. One point and one iteration: exact.
+TEST(DopplerExtrinsicsGate, HeldUpdateGivesTheOtherStatesTheKalmanUpdateOfTheZeroedModel) {
+  const FilterState truth = test::randomState(2, true, 26);
+  FilterState x = perturbed(truth, true);
+  const Vec3 omega(0.3, -0.2, 0.1);
+  RadarScan scan;
+  scan.points.push_back(pointAt(truth, Vec3(5.0, 0.8, -3.0), omega));
+  DopplerUpdateConfig config;
+  config.chi2_gate = 0.0;
+  config.max_iterations = 1;
+
+  FilterState generic = x;
+  IekfOptions options;
+  options.max_iterations = 1;
+  options.chi2_threshold = 0.0;
+  const int c0 = x.layout.radarPos();
+  const Vec3 mu = scan.points[0].p_R.normalized();
+  ASSERT_EQ(iekfUpdate(
+                generic, Eigen::MatrixXd::Constant(1, 1, config.noise_variance),
+                [&](const FilterState& s, Eigen::VectorXd& r, Eigen::MatrixXd& H) {
+                  Eigen::RowVectorXd row;
+                  r.resize(1);
+                  r(0) = dopplerResidual(s, {}, mu, scan.points[0].v_r, omega, &row);
+                  row.segment(c0, 6).setZero();
+                  H = row;
+                  return true;
+                },
+                options)
+                .status,
+            UpdateStatus::kAccepted);
+
+  const DopplerScanStats stats = updateDopplerScan(x, scan, omega, {}, config, true);
+  ASSERT_EQ(stats.accepted, 1);
+  EXPECT_LT((x.nav.v_B - generic.nav.v_B).norm(), 1e-12);
+  EXPECT_LT((x.nav.gyr_bias - generic.nav.gyr_bias).norm(), 1e-12);
+  EXPECT_LT(test::maxAbsDiff(x.P.topLeftCorner(c0, c0), generic.P.topLeftCorner(c0, c0)), 1e-12);
+}
+
 TEST(DopplerExtrinsicsGate, UnheldScanUpdatesTheRotation) {
   const FilterState truth = test::randomState(3, true, 23);
   const Vec3 omega(0.2, 0.1, 0.1);
