@@ -87,6 +87,53 @@ TEST(Propagation, StructuredCovarianceEqualsDenseFormula) {
   EXPECT_LT((x.P - dense).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+// The row-structured F P Fᵀ (only the rows F mixes are multiplied, the identity rows copied)
+// gives the same bits as multiplying a copy of P row block by row block and adding the noise:
+// the same products in the same order, no shortcut that changes a sum.
+TEST(Propagation, StructuredCovarianceIsBitwiseTheRowBlockProduct) {
+  for (bool radar : {false, true}) {
+    FilterState x = randomState(9, radar, 17);
+    const double dt = 0.03;
+    MatX F, G;
+    propagationJacobians(x, kAcc, kGyr, dt, F, G);
+    const VecX psd = noiseDensities(x, ProcessNoise::rovio(), true);
+    const StateLayout& l = x.layout;
+    auto rowBlocks = [&](const MatX& A) {
+      MatX out = A;
+      out.topRows<StateLayout::kNavDim>().noalias() =
+          F.topLeftCorner<StateLayout::kNavDim, StateLayout::kNavDim>() *
+          A.topRows<StateLayout::kNavDim>();
+      for (int i = 0; i < l.num_features; ++i) {
+        if (!x.features[i].active) continue;
+        const int b = l.bearing(i);
+        out.middleRows<3>(b).noalias() =
+            F.block<3, StateLayout::kNavDim>(b, 0) * A.topRows<StateLayout::kNavDim>() +
+            F.block<3, 6>(b, StateLayout::kCamPos) * A.middleRows<6>(StateLayout::kCamPos) +
+            F.block<3, 3>(b, b) * A.middleRows<3>(b);
+      }
+      return out;
+    };
+    const MatX fp = rowBlocks(x.P);
+    MatX expected = rowBlocks(fp.transpose());
+    VecX diag = psd * dt;
+    diag.segment<6>(StateLayout::kVel).setZero();
+    expected.diagonal() += diag;
+    const Eigen::Matrix<double, Eigen::Dynamic, 6> gv = G.middleCols<6>(StateLayout::kVel);
+    const Eigen::Matrix<double, 6, 1> q6 = psd.segment<6>(StateLayout::kVel) * dt;
+    expected.noalias() += gv * q6.asDiagonal() * gv.transpose();
+    FilterState y = x;
+    y.P = expected;
+    y.symmetrize();
+    propagateCovariance(x, F, G, psd, dt);
+    ASSERT_EQ(x.P.rows(), y.P.rows());
+    int differing = 0;
+    for (int r = 0; r < x.P.rows(); ++r) {
+      for (int c = 0; c < x.P.cols(); ++c) differing += x.P(r, c) != y.P(r, c);
+    }
+    EXPECT_EQ(differing, 0) << "radar " << radar;
+  }
+}
+
 // A static world point seen from a camera on a rigidly moving body: the propagated bearing and
 // inverse distance follow the true geometry.
 TEST(Propagation, FeatureDynamicsFollowGeometry) {

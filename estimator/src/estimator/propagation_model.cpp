@@ -152,28 +152,37 @@ namespace {
 
 // F·A for the F of propagationJacobians: nav rows mix the nav rows of A, calibration rows are
 // identity, a feature's rows mix nav, camera and its own rows.
-MatX multiplyTransition(const FilterState& x, const MatX& F, const MatX& A) {
+/// out = F A. F is the identity on the rows it does not mix (camera/radar extrinsics, empty
+/// slots), so out copies A's rows there: only those rows are copied, not all of A first.
+/// out must not alias A.
+void multiplyTransition(const FilterState& x, const MatX& F, const MatX& A, MatX& out) {
   const StateLayout& l = x.layout;
-  MatX out = A;
+  out.resize(A.rows(), A.cols());
   out.topRows<L::kNavDim>().noalias() =
       F.topLeftCorner<L::kNavDim, L::kNavDim>() * A.topRows<L::kNavDim>();
+  const int extrinsics = l.firstFeature() - L::kNavDim;
+  out.middleRows(L::kNavDim, extrinsics) = A.middleRows(L::kNavDim, extrinsics);
   for (int i = 0; i < l.num_features; ++i) {
-    if (!x.features[i].active) continue;
     const int b = l.bearing(i);
+    if (!x.features[i].active) {
+      out.middleRows<3>(b) = A.middleRows<3>(b);
+      continue;
+    }
     out.middleRows<3>(b).noalias() =
         F.block<3, L::kNavDim>(b, 0) * A.topRows<L::kNavDim>() +
         F.block<3, 6>(b, L::kCamPos) * A.middleRows<6>(L::kCamPos) +
         F.block<3, 3>(b, b) * A.middleRows<3>(b);
   }
-  return out;
 }
 
 }  // namespace
 
 void propagateCovariance(FilterState& x, const MatX& F, const MatX& G, const VecX& psd,
                          double dt) {
-  const MatX fp = multiplyTransition(x, F, x.P);
-  x.P = multiplyTransition(x, F, fp.transpose());
+  MatX fp;
+  multiplyTransition(x, F, x.P, fp);
+  const MatX fp_t = fp.transpose();
+  multiplyTransition(x, F, fp_t, x.P);  // F (F P)ᵀ straight into P
   // G = I except its attitude and velocity columns: Q = Σ_blocks G_b (psd_b dt) G_bᵀ.
   VecX diag = psd * dt;
   diag.segment<6>(L::kVel).setZero();
