@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cstring>
 
 #include "rvio/conventions.h"
 #include "rvio/estimator/filter.h"
@@ -87,12 +88,24 @@ TEST(Propagation, StructuredCovarianceEqualsDenseFormula) {
   EXPECT_LT((x.P - dense).cwiseAbs().maxCoeff(), 1e-12);
 }
 
-// The row-structured F P Fᵀ (only the rows F mixes are multiplied, the identity rows copied)
-// gives the same bits as multiplying a copy of P row block by row block and adding the noise:
-// the same products in the same order, no shortcut that changes a sum.
+// The row-structured F P Fᵀ (only the rows F mixes are multiplied, the identity rows copied) and
+// the noise product on the rows where G's velocity/attitude columns are not zero give the same
+// bits as multiplying a copy of P row block by row block and adding the dense noise product: the
+// same products in the same order, no shortcut that changes a sum, −0 entries included (the dense
+// GEMM adds +0 to them), and with every slot empty (the block then too small for Eigen's GEMM).
 TEST(Propagation, StructuredCovarianceIsBitwiseTheRowBlockProduct) {
-  for (bool radar : {false, true}) {
-    FilterState x = randomState(9, radar, 17);
+  for (int variant = 0; variant < 4; ++variant) {
+    const bool radar = variant % 2 == 1;
+    FilterState x = randomState(9, radar, 17 + variant);
+    if (variant == 3) {
+      for (int i = 0; i < x.layout.num_features; ++i) {
+        x.features[i].active = false;
+        x.resetFeatureCovariance(i, 0.0, 0.0);
+      }
+    }
+    const int e = StateLayout::kCamPos, empty = x.layout.bearing(3);  // slot 3 is empty
+    x.P(e, e + 1) = x.P(e + 1, e) = -0.0;
+    x.P(empty, empty + 1) = x.P(empty + 1, empty) = -0.0;
     const double dt = 0.03;
     MatX F, G;
     propagationJacobians(x, kAcc, kGyr, dt, F, G);
@@ -128,9 +141,11 @@ TEST(Propagation, StructuredCovarianceIsBitwiseTheRowBlockProduct) {
     ASSERT_EQ(x.P.rows(), y.P.rows());
     int differing = 0;
     for (int r = 0; r < x.P.rows(); ++r) {
-      for (int c = 0; c < x.P.cols(); ++c) differing += x.P(r, c) != y.P(r, c);
+      for (int c = 0; c < x.P.cols(); ++c) {
+        differing += std::memcmp(&x.P(r, c), &y.P(r, c), sizeof(double)) != 0;
+      }
     }
-    EXPECT_EQ(differing, 0) << "radar " << radar;
+    EXPECT_EQ(differing, 0) << "variant " << variant;
   }
 }
 

@@ -12,6 +12,8 @@
 //            G's attitude and velocity columns are −F's bias columns / dt; the rest is identity.
 #include "rvio/estimator/propagation/propagation_model.h"
 
+#include <vector>
+
 #include "rvio/conventions.h"
 
 namespace rvio::estimator {
@@ -175,6 +177,31 @@ void multiplyTransition(const FilterState& x, const MatX& F, const MatX& A, MatX
   }
 }
 
+/// P += G_v diag(q) G_vᵀ, G_v = G's velocity and attitude columns. Only the rows where G_v is not
+/// zero (velocity, attitude, active features) enter Eigen's GEMM: in every other entry the GEMM
+/// adds a sum of ±0 products that starts from +0, i.e. exactly +0, which is what is added there.
+/// The same bits as the dense product (depth 6 < Eigen's peeling of 8: each entry is summed in
+/// order in every kernel path); the dense product if G_v is not finite or the block too small
+/// for Eigen's GEMM (which it then would not use).
+void addVelocityAttitudeNoise(MatX& P, const Eigen::Matrix<double, Eigen::Dynamic, 6>& gv,
+                              const Eigen::Matrix<double, 6, 1>& q6) {
+  std::vector<Eigen::Index> rows;
+  for (Eigen::Index i = 0; i < gv.rows(); ++i) {
+    if ((gv.row(i).array() != 0.0).any()) rows.push_back(i);
+  }
+  const auto m = static_cast<Eigen::Index>(rows.size());
+  constexpr Eigen::Index kGemmFrom = 20;  // Eigen's EIGEN_GEMM_TO_COEFFBASED_THRESHOLD
+  if (!gv.allFinite() || 6 + 2 * m < kGemmFrom) {
+    P.noalias() += gv * q6.asDiagonal() * gv.transpose();
+    return;
+  }
+  const Eigen::Matrix<double, Eigen::Dynamic, 6> g = gv(rows, Eigen::all);
+  MatX block = P(rows, rows);
+  block.noalias() += g * q6.asDiagonal() * g.transpose();
+  P.array() += 0.0;  // what the GEMM adds outside the block (turns −0 into +0)
+  P(rows, rows) = block;
+}
+
 }  // namespace
 
 void propagateCovariance(FilterState& x, const MatX& F, const MatX& G, const VecX& psd,
@@ -188,8 +215,8 @@ void propagateCovariance(FilterState& x, const MatX& F, const MatX& G, const Vec
   diag.segment<6>(L::kVel).setZero();
   x.P.diagonal() += diag;
   const Eigen::Matrix<double, Eigen::Dynamic, 6> gv = G.middleCols<6>(L::kVel);
-  Eigen::Matrix<double, 6, 1> q6 = psd.segment<6>(L::kVel) * dt;
-  x.P.noalias() += gv * q6.asDiagonal() * gv.transpose();
+  const Eigen::Matrix<double, 6, 1> q6 = psd.segment<6>(L::kVel) * dt;
+  addVelocityAttitudeNoise(x.P, gv, q6);
   x.symmetrize();
 }
 
