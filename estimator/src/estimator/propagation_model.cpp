@@ -181,7 +181,7 @@ void multiplyTransition(const FilterState& x, const MatX& F, const MatX& A, MatX
 /// zero (velocity, attitude, active features) enter Eigen's GEMM: in every other entry the GEMM
 /// adds a sum of ±0 products that starts from +0, i.e. exactly +0, which is what is added there.
 /// The same bits as the dense product (depth 6 < Eigen's peeling of 8: each entry is summed in
-/// order in every kernel path); the dense product if G_v is not finite or the block too small
+/// order in every kernel path); the dense product if G_v q is not finite or the block too small
 /// for Eigen's GEMM (which it then would not use).
 void addVelocityAttitudeNoise(MatX& P, const Eigen::Matrix<double, Eigen::Dynamic, 6>& gv,
                               const Eigen::Matrix<double, 6, 1>& q6) {
@@ -191,7 +191,8 @@ void addVelocityAttitudeNoise(MatX& P, const Eigen::Matrix<double, Eigen::Dynami
   }
   const auto m = static_cast<Eigen::Index>(rows.size());
   constexpr Eigen::Index kGemmFrom = 20;  // Eigen's EIGEN_GEMM_TO_COEFFBASED_THRESHOLD
-  if (!gv.allFinite() || 6 + 2 * m < kGemmFrom) {
+  // (a non-finite G_v q would turn the skipped ±0 products into NaN)
+  if (!(gv * q6.asDiagonal()).allFinite() || 6 + 2 * m < kGemmFrom) {
     P.noalias() += gv * q6.asDiagonal() * gv.transpose();
     return;
   }
