@@ -33,24 +33,26 @@ Vec3 bearing(double az_deg, double el_deg) {
   return Vec3(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el));
 }
 
-// Ground ahead, as over a field: bearings within a few degrees of (0°, −50°).
-RadarScan narrowScan(const FilterState& truth, const Vec3& omega) {
+// A grid of cols × rows bearings from (az0, el0) in steps (daz, del) degrees, point i at range
+// r0 + dr·i, with the true radial speeds.
+RadarScan gridScan(const FilterState& truth, const Vec3& omega, double az0, double daz, int cols,
+                   double el0, double del, int rows, double r0, double dr) {
   RadarScan scan;
-  for (int i = 0; i < 12; ++i) {
-    const Vec3 mu = bearing(-4.0 + 8.0 * (i % 4) / 3.0, -52.0 + 4.0 * (i / 4) / 2.0);
-    scan.points.push_back(pointAt(truth, (6.0 + 0.2 * i) * mu, omega));
+  for (int i = 0; i < cols * rows; ++i) {
+    const Vec3 mu = bearing(az0 + daz * (i % cols), el0 + del * (i / cols));
+    scan.points.push_back(pointAt(truth, (r0 + dr * i) * mu, omega));
   }
   return scan;
 }
 
+// Ground ahead, as over a field: bearings within a few degrees of (0°, −50°).
+RadarScan narrowScan(const FilterState& truth, const Vec3& omega) {
+  return gridScan(truth, omega, -4.0, 8.0 / 3.0, 4, -52.0, 2.0, 3, 6.0, 0.2);
+}
+
 // Trees all around: ±50° in azimuth, ±40° in elevation.
 RadarScan wideScan(const FilterState& truth, const Vec3& omega) {
-  RadarScan scan;
-  for (int i = 0; i < 25; ++i) {
-    const Vec3 mu = bearing(-50.0 + 100.0 * (i % 5) / 4.0, -40.0 + 80.0 * (i / 5) / 4.0);
-    scan.points.push_back(pointAt(truth, (3.0 + 0.3 * i) * mu, omega));
-  }
-  return scan;
+  return gridScan(truth, omega, -50.0, 25.0, 5, -40.0, 20.0, 5, 3.0, 0.3);
 }
 
 // A filter whose velocity and radar rotation are off the truth, extrinsics uncertain.

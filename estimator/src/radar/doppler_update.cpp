@@ -96,13 +96,14 @@ std::vector<bool> lockoutRecovery(const FilterState& x,
   const Eigen::Matrix<double, 12, 12> c = sparseCovariance(x.P, rows);
   const DopplerModelInput prior = modelInput(x, fixed_radar, omega_bar_B);
   if (mayBeAliased(x, prior, config)) return {};
+  const Eigen::Vector3d v_R = radarVelocity(prior);
   int valid = 0, gated = 0;
   for (const RadarPoint& point : scan.points) {
     if (!config.filter.accepts(point)) continue;
     Row12 h;
     const Eigen::Vector3d mu = point.p_R.normalized();
     const double r = residualAt(prior, Vec12::Zero(), rows.blocks, mu, point.v_r, h);
-    const double noise = pointNoiseVariance(config, mu, point.snr_db, radarVelocity(prior));
+    const double noise = pointNoiseVariance(config, mu, point.snr_db, v_R);
     ++valid;
     gated += r * r / (h * c * h.transpose() + noise) > config.chi2_gate;
   }
@@ -227,7 +228,11 @@ DopplerScanStats updateDopplerScan(FilterState& x,
       e_full = -pht_held * (nu / s);
       applySparse(x, rows, e_full);
       P.noalias() -= pht_held * (pht.transpose() / s);
-      P.noalias() -= (pht - pht_held) * (pht_held.transpose() / s);
+      // k − k̃ is non-zero on the extrinsic rows only: the second term touches those 6 rows
+      for (int b = 2; b < 4; ++b) {
+        const int r0 = rows.offset[b];
+        P.middleRows<3>(r0).noalias() -= pht.segment<3>(r0) * (pht_held.transpose() / s);
+      }
     } else {
       e_full = -pht * (nu / s);
       applySparse(x, rows, e_full);
