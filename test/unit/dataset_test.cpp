@@ -2,6 +2,7 @@
 // order, and a clear error naming file and line for each kind of bad dataset.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -10,6 +11,7 @@
 #include <libdeflate.h>
 
 #include "../../sim/src/stream/gray_png_decoder.h"  // private; its row filters tested directly
+#include "../../sim/src/stream/gray_png_encoder.h"  // private; the recorder's PNG writer
 #include "rvio/sim/dataset.h"
 #include "support/dataset_fixture.h"
 
@@ -308,6 +310,78 @@ TEST(Dataset, SubFilteredRowsOfEveryWidthDecodeExactly) {
   const cv::Mat got = decoder.read(path, why);
   ASSERT_FALSE(got.empty()) << why;
   EXPECT_EQ(cv::norm(got, noise, cv::NORM_INF), 0.0);
+}
+
+// The recorder's PNGs at every kind of level: OpenCV (libpng, an independent decoder) and replay's
+// decoder both read back the pixels. Level 0 is the raw image in stored deflate blocks with every
+// row unfiltered: its size is exact, and each row's filter byte 0 and pixels appear verbatim.
+TEST(Dataset, RecorderPngsReadBackExactlyAtEveryLevel) {
+  cv::RNG rng(13);
+  dataset::GrayPngDecoder decoder;
+  for (int level : {0, 1, 6, 12}) {
+    dataset::GrayPngEncoder encoder(level);
+    for (cv::Size size : {cv::Size(1, 1), cv::Size(17, 5), cv::Size(723, 541)}) {
+      cv::Mat image(size, CV_8UC1);
+      rng.fill(image, cv::RNG::UNIFORM, 0, 256);
+      image.rowRange(0, (size.height + 1) / 2).setTo(77);  // flat half: compressible
+      const std::vector<uint8_t> png = encoder.encode(image);
+      const cv::Mat opencv = cv::imdecode(png, cv::IMREAD_UNCHANGED);
+      ASSERT_EQ(opencv.type(), CV_8UC1) << "level " << level;
+      EXPECT_EQ(cv::norm(opencv, image, cv::NORM_INF), 0.0) << "level " << level << " " << size;
+      std::string why;
+      const cv::Mat ours = decoder.decode(png.data(), png.size(), why);
+      ASSERT_FALSE(ours.empty()) << why;
+      EXPECT_EQ(cv::norm(ours, image, cv::NORM_INF), 0.0) << "level " << level << " " << size;
+      const size_t raw = static_cast<size_t>(size.height) * (size.width + 1);
+      const size_t blocks = (raw + 65534) / 65535;  // a stored block holds at most 65535 bytes
+      if (level == 0) {
+        // signature 8, IHDR 25, IDAT 12 + zlib header 2 + 5 per block + raw + Adler-32 4, IEND 12
+        EXPECT_EQ(png.size(), 8 + 25 + 12 + 2 + 5 * blocks + raw + 4 + 12) << size;
+        const uint8_t* first_row = png.data() + 8 + 25 + 8 + 2 + 5;
+        EXPECT_EQ(first_row[0], 0) << "filter type None";
+        EXPECT_EQ(std::memcmp(first_row + 1, image.ptr<uint8_t>(0), size.width), 0);
+      } else if (size.width > 100) {
+        EXPECT_LT(png.size(), raw * 3 / 4) << "level " << level << " compresses";
+      }
+    }
+  }
+  dataset::GrayPngEncoder encoder(0);
+  EXPECT_THROW(encoder.encode(cv::Mat(4, 4, CV_8UC3)), std::invalid_argument);
+  EXPECT_THROW(encoder.encode(cv::Mat()), std::invalid_argument);
+}
+
+TEST(Dataset, RecordedAtAnyLevelTheDatasetReplaysTheSamePixels) {
+  for (int level : {0, 9}) {
+    const std::string dir = freshDir("level_" + std::to_string(level));
+    DatasetWriter w(dir, DatasetInfo{}, calibration(), level);
+    Image img;
+    img.t_ns = 0;
+    img.gray = cv::Mat(12, 16, CV_8UC1);
+    cv::RNG(level).fill(img.gray, cv::RNG::UNIFORM, 0, 256);
+    w.onImu(ImuSample{});
+    w.onImage(img);
+    w.finish();
+    const DatasetReader reader(dir);
+    Collector got;
+    reader.play(got);
+    ASSERT_EQ(got.images.size(), 1u);
+    EXPECT_EQ(cv::norm(got.images[0].gray, img.gray, cv::NORM_INF), 0.0) << "level " << level;
+  }
+}
+
+TEST(Dataset, AnUnknownPngCompressionLevelIsAnError) {
+  for (int level : {-1, 13}) {
+    try {
+      DatasetWriter w(freshDir("bad_level"), DatasetInfo{}, calibration(), level);
+      ADD_FAILURE() << "level " << level << " accepted";
+    } catch (const DatasetError& e) {
+      EXPECT_TRUE(std::regex_search(
+          e.what(), std::regex("bad_level: PNG compression level " + std::to_string(level) +
+                               " is not allowed \\(0 = uncompressed.*12 = smallest\\)")))
+          << e.what();
+    }
+  }
+  EXPECT_THROW(dataset::GrayPngEncoder(13), std::invalid_argument);
 }
 
 TEST(Dataset, CorruptImageDataIsAnError) {

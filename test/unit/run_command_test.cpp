@@ -30,6 +30,10 @@ TEST(RunCommand, BadInputIsAClearError) {
   r = radvio({"record", kShort});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("--out DATASET is required"), std::string::npos) << r.output;
+  r = radvio({"record", kShort, "--out", kTmp + "/ds", "--png-compression", "13"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--png-compression expects an integer in [0, 12], got '13'"),
+            std::string::npos) << r.output;
 
   std::stringstream text;
   text << std::ifstream(kShort).rdbuf();

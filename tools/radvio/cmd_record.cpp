@@ -17,7 +17,10 @@ int runRecord(const std::vector<std::string>& args) {
               "'Datasets'). radvio replay runs the estimator on it without the simulator.");
   p.positional("SCENARIO.yaml", "the scenario file")
       .option("out", "DATASET", "the dataset folder to write")
-      .option("seed", "N", "sensor-noise seed, replacing the scenario's seed");
+      .option("seed", "N", "sensor-noise seed, replacing the scenario's seed")
+      .option("png-compression", "LEVEL",
+              "0 (default): images stored uncompressed in their PNGs, fastest replay; 1-12:\n"
+              "deflated (libdeflate's levels), ~40 % smaller folder, ~1 ms more per frame");
   try {
     if (!p.parse(args)) return 0;
     if (!p.has("out")) throw UsageError("--out DATASET is required");
@@ -30,8 +33,13 @@ int runRecord(const std::vector<std::string>& args) {
       scenario.seed = static_cast<uint64_t>(p.getInt("seed", 0, 9'000'000'000'000'000'000LL));
     }
     const std::string dir = p.get("out");
+    constexpr int kMaxLevel = sim::DatasetWriter::kMaxPngCompressionLevel;
+    const int png_level = p.has("png-compression")
+                              ? static_cast<int>(p.getInt("png-compression", 0, kMaxLevel))
+                              : sim::DatasetWriter::kDefaultPngCompressionLevel;
     // dataset.yaml needs the flight's length and duration: written again after the flight
-    sim::DatasetWriter writer(dir, sim::DatasetInfo{}, sim::scenarioCalibration(scenario));
+    sim::DatasetWriter writer(dir, sim::DatasetInfo{}, sim::scenarioCalibration(scenario),
+                              png_level);
     const sim::FlightRecord flight = sim::flyScenario(scenario, writer);
     for (const sim::GroundTruthState& g : flight.ground_truth) writer.addGroundTruth(g);
     writer.finish();

@@ -1,7 +1,9 @@
+#include <cstdio>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
+#include <memory>
 
 #include "dataset_csv.h"
+#include "gray_png_encoder.h"
 #include "rvio/sensors/radar_io.h"
 
 namespace rvio::sim {
@@ -13,6 +15,7 @@ struct DatasetWriter::Files {
   std::string dir;
   bool camera = false, radar = false, finished = false;
   std::ofstream imu, cam, radar_csv, truth;
+  std::unique_ptr<dataset::GrayPngEncoder> png;
   uint64_t png_bytes = 0;
   uint64_t yaml_bytes = 0;
 
@@ -31,10 +34,17 @@ struct DatasetWriter::Files {
 };
 
 DatasetWriter::DatasetWriter(const std::string& dir, const DatasetInfo& info,
-                             const DatasetCalibration& calibration)
+                             const DatasetCalibration& calibration, int png_compression_level)
     : files_(std::make_unique<Files>()) {
+  static_assert(kMaxPngCompressionLevel == dataset::GrayPngEncoder::kMaxLevel);
+  if (png_compression_level < 0 || png_compression_level > kMaxPngCompressionLevel) {
+    throw DatasetError(dir + ": PNG compression level " + std::to_string(png_compression_level) +
+                       " is not allowed (0 = uncompressed, fastest replay, .. " +
+                       std::to_string(kMaxPngCompressionLevel) + " = smallest)");
+  }
   Files& f = *files_;
   f.dir = dir;
+  f.png = std::make_unique<dataset::GrayPngEncoder>(png_compression_level);
   std::error_code ec;
   for (const char* old : {"imu0", "cam0", "radar0", "state_groundtruth_estimate0", "dataset.yaml"}) {
     fs::remove_all(fs::path(dir) / old, ec);
@@ -82,9 +92,16 @@ void DatasetWriter::onImage(const Image& m) {
   if (!f.camera) throw DatasetError(f.dir + ": an image arrived but the dataset has no camera");
   const std::string name = std::to_string(m.t_ns) + ".png";
   const std::string path = f.dir + "/cam0/data/" + name;
-  if (!cv::imwrite(path, m.gray)) throw DatasetError(path + ": cannot be written");
-  std::error_code ec;
-  f.png_bytes += fs::file_size(path, ec);
+  if (m.gray.type() != CV_8UC1 || m.gray.empty()) {
+    throw DatasetError(path + ": only 8-bit grayscale images can be recorded");
+  }
+  const std::vector<uint8_t>& png = f.png->encode(m.gray);
+  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
+  if (!file || std::fwrite(png.data(), 1, png.size(), file.get()) != png.size() ||
+      std::fclose(file.release()) != 0) {
+    throw DatasetError(path + ": cannot be written");
+  }
+  f.png_bytes += png.size();
   f.cam << m.t_ns << ',' << name << '\n';
 }
 

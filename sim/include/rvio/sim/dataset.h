@@ -83,10 +83,20 @@ struct GroundTruthState {
 
 /// Writes a dataset while the stream passes through it. The folder is created; files of an older
 /// dataset in it are replaced. Throws DatasetError naming a path that cannot be written.
+///
+/// Images are 8-bit grayscale PNGs. `png_compression_level` 0 (the default) stores the pixels
+/// uncompressed inside the PNG: the folder is ~1.6x larger (noisy rendered frames barely
+/// compress) but replay decodes a 720x540 frame in ~0.02 ms instead of ~0.9 ms. Levels 1-12
+/// (libdeflate's; 12 smallest) give the smaller folder. Any level is a standard PNG.
 class DatasetWriter : public MessageSink {
  public:
+  static constexpr int kDefaultPngCompressionLevel = 0;
+  static constexpr int kMaxPngCompressionLevel = 12;
+
+  /// Throws DatasetError for a compression level outside 0..kMaxPngCompressionLevel.
   DatasetWriter(const std::string& dir, const DatasetInfo& info,
-                const DatasetCalibration& calibration);
+                const DatasetCalibration& calibration,
+                int png_compression_level = kDefaultPngCompressionLevel);
   ~DatasetWriter() override;
 
   void onImu(const ImuSample& sample) override;
