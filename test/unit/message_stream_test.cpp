@@ -2,8 +2,11 @@
 // counted per sink; an out-of-order stream is a harness bug.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
+#include "../../sim/src/stream/broadcast_queue.h"  // private; its batched wake-ups tested directly
 #include "rvio/sim/message_stream.h"
 
 namespace rvio::sim {
@@ -120,6 +123,37 @@ TEST(MessageStream, WorkerThreadsDeliverTheSameStreamToEverySink) {
     EXPECT_EQ(fan.stats("s1").images, 100u);
     EXPECT_EQ(fan.stats("s1").radar_scans, 50u);
     EXPECT_EQ(fan.messages(), 1150u);
+  }
+}
+
+// The queue under the worker threads, at capacities where batching degenerates (1, 2, 5) and at
+// the fan-out's (256): every consumer reads every message in order, including a slow one and one
+// that finishes its work instantly (it runs dry and sleeps for batches), and nothing deadlocks at
+// the stream's end however many messages are still short of a batch.
+TEST(MessageStream, BroadcastQueueDeliversEveryMessageToEveryConsumerInOrder) {
+  for (size_t capacity : {1, 2, 5, 256}) {
+    for (int messages : {0, 1, 31, 1000}) {
+      BroadcastQueue q(capacity, 3);
+      std::vector<std::vector<TimeNs>> got(3);
+      std::vector<std::thread> consumers;
+      for (size_t c = 0; c < 3; ++c) {
+        consumers.emplace_back([&, c] {
+          int n = 0;
+          while (const Message* m = q.next(c)) {
+            got[c].push_back(std::get<ImuSample>(*m).t_ns);
+            if (c == 2 && ++n % 97 == 0) std::this_thread::sleep_for(std::chrono::microseconds(300));
+            q.release(c);
+          }
+        });
+      }
+      for (int t = 0; t < messages; ++t) q.push(Message(imu(t)));
+      q.close();
+      for (std::thread& t : consumers) t.join();
+      for (size_t c = 0; c < 3; ++c) {
+        ASSERT_EQ(got[c].size(), static_cast<size_t>(messages)) << "capacity " << capacity;
+        for (int t = 0; t < messages; ++t) ASSERT_EQ(got[c][t], t) << "capacity " << capacity;
+      }
+    }
   }
 }
 
