@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "rvio/estimator/vision/feature_detector.h"
 #include "vision_test_images.h"
@@ -138,4 +140,55 @@ TEST(VisionDetector, CellPreselectionKeepsASubsetPerCell) {
     EXPECT_TRUE(found);
   }
   for (const auto& [cell, n] : per_cell) EXPECT_LE(n, 4);
+}
+
+// The memoised candidates are detectCandidates' bits, computed once per pyramid and options
+// (every option that detectCandidates reads is part of the key), shared by copies of the pyramid.
+TEST(VisionDetector, SharedCandidatesAreDetectCandidatesComputedOncePerOptions) {
+  const rvio::test::BlobTexture tex(11, 720, 540, 3000);
+  ImagePyramid pyr;
+  pyr.build(tex.render(), 4);
+  auto expectSame = [](const std::vector<FeatureCandidate>& a,
+                       const std::vector<FeatureCandidate>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].pixel, b[i].pixel);
+      EXPECT_EQ(a[i].level, b[i].level);
+      EXPECT_EQ(a[i].score, b[i].score);  // bitwise
+    }
+  };
+  const DetectorOptions base;
+  const std::vector<FeatureCandidate>& shared = sharedCandidates(pyr, base);
+  ASSERT_FALSE(shared.empty());
+  expectSame(shared, detectCandidates(pyr, base));
+  EXPECT_EQ(&sharedCandidates(pyr, base), &shared);  // the memo, not a second scoring
+  const ImagePyramid copy = pyr;
+  EXPECT_EQ(&sharedCandidates(copy, base), &shared);
+
+  std::vector<DetectorOptions> variants(10, base);
+  variants[0].min_level = 0;
+  variants[1].max_level = 1;
+  variants[2].fast_threshold = 20;
+  variants[3].patch_max_level = 3;
+  variants[4].score_min_level = 2;
+  variants[5].score_max_level = 1;
+  variants[6].min_score = std::nextafter(base.min_score, 1e9);  // one ulp is another key
+  variants[7].valid_radius_px = 200.0;
+  variants[8].cell_size_px = 48.0;
+  variants[9].max_per_cell = 1;
+  for (const DetectorOptions& v : variants) {
+    const std::vector<FeatureCandidate>& got = sharedCandidates(pyr, v);
+    EXPECT_NE(&got, &shared);
+    expectSame(got, detectCandidates(pyr, v));
+  }
+  // options that only bucketing reads share the entry
+  DetectorOptions bucketing = base;
+  bucketing.num_buckets = 7;
+  bucketing.bucket_radius_px = 3.0;
+  EXPECT_EQ(&sharedCandidates(pyr, bucketing), &shared);
+
+  pyr.build(rvio::test::BlobTexture(12, 720, 540, 3000).render(), 4);  // a new memo
+  expectSame(sharedCandidates(pyr, base), detectCandidates(pyr, base));
+  expectSame(sharedCandidates(copy, base), shared);  // the copy keeps the old image's
+  EXPECT_THROW(sharedCandidates(ImagePyramid(), base), std::out_of_range);
 }

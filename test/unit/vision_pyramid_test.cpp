@@ -1,8 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <any>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <opencv2/features2d.hpp>
 #include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "rvio/estimator/vision/image_pyramid.h"
 #include "rvio/estimator/vision/patch.h"
@@ -153,6 +159,45 @@ TEST(ImagePyramid, FastCornersAreCvFastOnTheLevelComputedOncePerLevelAndThreshol
   EXPECT_NE(pyr.fastCorners(1, 5).size(), copy.fastCorners(1, 5).size());
   EXPECT_THROW(pyr.fastCorners(3, 5), std::out_of_range);
   EXPECT_THROW(ImagePyramid().fastCorners(0, 5), std::out_of_range);
+}
+
+TEST(ImagePyramid, MemoComputesEachKeyOnceAcrossThreadsAndCopies) {
+  cv::Mat img(64, 80, CV_8UC1);
+  cv::randu(img, 0, 255);
+  ImagePyramid pyr;
+  pyr.build(img, 2);
+  std::atomic<int> makes{0};
+  auto slowSum = [&] {
+    ++makes;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // callers overlap
+    return static_cast<double>(cv::sum(pyr.level(1))[0]);
+  };
+  std::vector<const double*> seen(4, nullptr);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] { seen[t] = &pyr.memo<double>("sum", slowSum); });
+  }
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(makes.load(), 1);
+  for (const double* p : seen) EXPECT_EQ(p, seen[0]);
+  EXPECT_EQ(*seen[0], cv::sum(pyr.level(1))[0]);
+  const ImagePyramid copy = pyr;
+  EXPECT_EQ(&copy.memo<double>("sum", slowSum), seen[0]);
+  EXPECT_EQ(makes.load(), 1);
+
+  // a make() may use the memo for another key; one that throws is tried again
+  const int& outer =
+      pyr.memo<int>("outer", [&] { return pyr.memo<int>("inner", [] { return 6; }) + 1; });
+  EXPECT_EQ(outer, 7);
+  EXPECT_THROW(pyr.memo<int>("flaky", []() -> int { throw std::runtime_error("once"); }),
+               std::runtime_error);
+  EXPECT_EQ(pyr.memo<int>("flaky", [] { return 3; }), 3);
+  EXPECT_THROW(pyr.memo<int>("sum", [] { return 0; }), std::bad_any_cast);  // key of a double
+
+  pyr.build(img, 2);  // a new memo; the copy keeps the old one
+  EXPECT_EQ(pyr.memo<int>("outer", [] { return 1; }), 1);
+  EXPECT_EQ(copy.memo<int>("outer", [] { return 1; }), 7);
+  EXPECT_THROW(ImagePyramid().memo<int>("x", [] { return 0; }), std::out_of_range);
 }
 
 namespace {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace rvio::estimator::vision {
 namespace {
@@ -21,7 +22,23 @@ void demoteNear(const std::vector<FeatureCandidate>& candidates,
   }
 }
 
+/// The memo key of detectCandidates: every option it reads (doubles exactly, in hex).
+std::string candidatesKey(const DetectorOptions& o) {
+  std::ostringstream key;
+  key << std::hexfloat << "detectCandidates " << o.min_level << ' ' << o.max_level << ' '
+      << o.fast_threshold << ' ' << o.patch_max_level << ' ' << o.score_min_level << ' '
+      << o.score_max_level << ' ' << o.min_score << ' ' << o.valid_radius_px << ' '
+      << o.cell_size_px << ' ' << o.max_per_cell;
+  return key.str();
+}
+
 }  // namespace
+
+const std::vector<FeatureCandidate>& sharedCandidates(const ImagePyramid& pyramid,
+                                                      const DetectorOptions& options) {
+  return pyramid.memo<std::vector<FeatureCandidate>>(
+      candidatesKey(options), [&] { return detectCandidates(pyramid, options); });
+}
 
 std::vector<FeatureCandidate> detectCandidates(const ImagePyramid& pyramid,
                                                const DetectorOptions& options) {
@@ -122,7 +139,8 @@ std::vector<DetectedFeature> detectFeatures(const ImagePyramid& pyramid,
                                             const std::vector<Eigen::Vector2d>& existing_pixels,
                                             int max_new,
                                             const DetectorOptions& options) {
-  const std::vector<FeatureCandidate> candidates = detectCandidates(pyramid, options);
+  if (pyramid.empty()) return {};
+  const std::vector<FeatureCandidate>& candidates = sharedCandidates(pyramid, options);
   std::vector<DetectedFeature> out;
   for (int i : selectByBucketing(candidates, existing_pixels, max_new, options)) {
     const FeatureCandidate& c = candidates[i];

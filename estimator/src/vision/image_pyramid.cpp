@@ -10,9 +10,16 @@
 
 namespace rvio::estimator::vision {
 
-struct ImagePyramid::CornerMemo {
+struct ImagePyramid::Memo {
   std::mutex mutex;
   std::map<std::pair<int, int>, std::vector<cv::KeyPoint>> corners;  // (level, threshold)
+  /// memo(): one entry per key, filled once; the map's lock is not held while make() runs.
+  struct Derived {
+    std::once_flag once;
+    std::any value;
+  };
+  std::mutex derived_mutex;
+  std::map<std::string, std::shared_ptr<Derived>> derived;
 };
 
 void ImagePyramid::build(const cv::Mat& gray, int num_levels) {
@@ -32,7 +39,7 @@ void ImagePyramid::build(const cv::Mat& gray, int num_levels) {
   }
   for (int l = num_levels; l < kMaxPyramidLevels; ++l) levels_[l].release();
   num_levels_ = num_levels;
-  corners_ = std::make_shared<CornerMemo>();
+  memo_ = std::make_shared<Memo>();
 }
 
 const std::vector<cv::KeyPoint>& ImagePyramid::fastCorners(int l, int threshold) const {
@@ -40,15 +47,29 @@ const std::vector<cv::KeyPoint>& ImagePyramid::fastCorners(int l, int threshold)
     throw std::out_of_range("ImagePyramid::fastCorners: level " + std::to_string(l) +
                             " of a pyramid with " + std::to_string(num_levels_) + " levels");
   }
-  std::lock_guard lock(corners_->mutex);
+  std::lock_guard lock(memo_->mutex);
   const auto key = std::make_pair(l, threshold);
-  auto it = corners_->corners.find(key);
-  if (it == corners_->corners.end()) {
+  auto it = memo_->corners.find(key);
+  if (it == memo_->corners.end()) {
     std::vector<cv::KeyPoint> found;
     cv::FAST(levels_[l], found, threshold, true);
-    it = corners_->corners.emplace(key, std::move(found)).first;
+    it = memo_->corners.emplace(key, std::move(found)).first;
   }
   return it->second;
+}
+
+const std::any& ImagePyramid::memoSlot(const std::string& key,
+                                       const std::function<std::any()>& make) const {
+  if (!memo_) throw std::out_of_range("ImagePyramid::memo: the pyramid was never built");
+  std::shared_ptr<Memo::Derived> entry;
+  {
+    std::lock_guard lock(memo_->derived_mutex);
+    std::shared_ptr<Memo::Derived>& slot = memo_->derived[key];
+    if (!slot) slot = std::make_shared<Memo::Derived>();
+    entry = slot;
+  }
+  std::call_once(entry->once, [&] { entry->value = make(); });
+  return entry->value;
 }
 
 }  // namespace rvio::estimator::vision

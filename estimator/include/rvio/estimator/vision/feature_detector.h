@@ -47,6 +47,12 @@ struct DetectedFeature {
 std::vector<FeatureCandidate> detectCandidates(const ImagePyramid& pyramid,
                                                const DetectorOptions& options = {});
 
+/// detectCandidates(pyramid, options) computed once per pyramid and options (ImagePyramid::memo):
+/// the estimators of several configurations on one shared image score its corners once. Valid
+/// until the pyramid is rebuilt. Throws std::out_of_range for a pyramid never built.
+const std::vector<FeatureCandidate>& sharedCandidates(const ImagePyramid& pyramid,
+                                                      const DetectorOptions& options = {});
+
 /// ROVIO's bucketing. Relative score r = score / max score gives bucket ceil((B-1) r^0.25)
 /// (B = num_buckets). Each existing or already selected feature at distance d < t
 /// (t = bucket_radius_px) demotes a candidate by floor((t^2 - d^2) / t^2 B) buckets (not below 0).
@@ -57,7 +63,7 @@ std::vector<int> selectByBucketing(const std::vector<FeatureCandidate>& candidat
                                    int max_new,
                                    const DetectorOptions& options = {});
 
-/// detectCandidates + selectByBucketing + patch extraction: up to max_new features, best first.
+/// sharedCandidates + selectByBucketing + patch extraction: up to max_new features, best first.
 std::vector<DetectedFeature> detectFeatures(const ImagePyramid& pyramid,
                                             const std::vector<Eigen::Vector2d>& existing_pixels,
                                             int max_new,

@@ -2,9 +2,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <any>
 #include <array>
+#include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 namespace rvio::estimator::vision {
@@ -50,9 +53,21 @@ class ImagePyramid {
   /// Thread-safe; copies of the pyramid share what was computed.
   const std::vector<cv::KeyPoint>& fastCorners(int l, int threshold) const;
 
+  /// A value derived from this pyramid alone, `make()`, computed on the first call for `key` and
+  /// kept until the next build(), shared like fastCorners (e.g. the scored detection candidates
+  /// of several estimators with the same detector options). `key` must name everything besides
+  /// the pyramid that the value depends on, and one key one type T (else std::bad_any_cast).
+  /// Thread-safe: concurrent callers of one key wait for a single make(), which may itself use
+  /// the memo for other keys; if make() throws, the next call tries again.
+  template <class T, class Make>
+  const T& memo(const std::string& key, Make&& make) const {
+    return std::any_cast<const T&>(memoSlot(key, [&] { return std::any(T(make())); }));
+  }
+
  private:
-  struct CornerMemo;
-  std::shared_ptr<CornerMemo> corners_;
+  struct Memo;
+  const std::any& memoSlot(const std::string& key, const std::function<std::any()>& make) const;
+  std::shared_ptr<Memo> memo_;
   int num_levels_ = 0;
   std::array<cv::Mat, kMaxPyramidLevels> levels_;
   std::array<Eigen::Vector2d, kMaxPyramidLevels> offsets_{};
