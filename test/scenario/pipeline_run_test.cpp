@@ -119,14 +119,21 @@ TEST(PipelineRun, RunWritesAWellFormedRunFolder) {
       << table.output;
 }
 
+// With the scenario's radar mount prior 2.1° off, as every paper scenario has it: the recording
+// carries the prior, so replay needs no option to give the live run's bytes.
 TEST(PipelineRun, ReplayOfTheRecordingEqualsTheLiveRun) {
   fs::remove_all(kTmp + "/live");
   fs::remove_all(kTmp + "/replay");
-  const std::string data = kTmp + "/dataset";
-  auto r = radvio({"run", kScenario, "--out", kTmp + "/live", "--configs", kConfigs, "--seed", "11",
+  fs::remove_all(kTmp + "/replay_exact_prior");
+  const std::string data = kTmp + "/dataset", scenario = kTmp + "/pipeline_prior.yaml";
+  fs::create_directories(kTmp);
+  std::ofstream(scenario) << readFile(kScenario)
+                          << "estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}\n";
+  auto r = radvio({"run", scenario, "--out", kTmp + "/live", "--configs", kConfigs, "--seed", "11",
                    "--no-figures"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  r = radvio({"record", kScenario, "--out", data, "--seed", "11"});
+  EXPECT_NE(r.output.find("rotation error: 2.1° at start"), std::string::npos) << r.output;
+  r = radvio({"record", scenario, "--out", data, "--seed", "11"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const rvio::sim::DatasetReader dataset(data);
   EXPECT_EQ(dataset.images(), 160u);     // 20 Hz for 8 s
@@ -142,6 +149,13 @@ TEST(PipelineRun, ReplayOfTheRecordingEqualsTheLiveRun) {
     EXPECT_EQ(readFile(live + name), readFile(replay + name)) << name;
   }
   EXPECT_FALSE(readFile(live + "imu.tum").empty());
+  // the command line replaces the recorded prior: the exact mount gives other estimates
+  r = radvio({"replay", data, "--out", kTmp + "/replay_exact_prior", "--configs", "radvio",
+              "--no-figures", "--radar-prior-error-deg", "0,0,0"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("rotation error: 0.0° at start"), std::string::npos) << r.output;
+  EXPECT_NE(readFile(live + "radvio.tum"),
+            readFile(kTmp + "/replay_exact_prior/pipeline_short/radvio.tum"));
 }
 
 }  // namespace

@@ -42,6 +42,7 @@ inline void writeSmallDataset(const std::string& dir, std::vector<ImuSample>* im
   info.seed = 7;
   info.drift_variant = "return_to_start";
   info.length_m = 1.0 / 3.0;
+  info.estimator.radar_rotation_prior_error_deg = {1.0 / 3, -80.0, 1e-3};
   DatasetWriter w(dir, info, calibration());
   for (int k = 0; k <= 20; ++k) {
     ImuSample s;

@@ -48,6 +48,8 @@ TEST(Dataset, RoundTripIsBitExact) {
   EXPECT_EQ(reader.info().seed, 7u);
   EXPECT_EQ(reader.info().drift_variant, "return_to_start");
   EXPECT_EQ(*reader.info().length_m, 1.0 / 3.0);
+  EXPECT_EQ(reader.info().estimator.radar_rotation_prior_error_deg,
+            Eigen::Vector3d(1.0 / 3, -80.0, 1e-3));  // bit for bit
   const DatasetCalibration c = calibration(), r = reader.calibration();
   EXPECT_EQ(r.camera->width, 16);
   EXPECT_EQ(r.camera->fx, 8.25);
@@ -391,6 +393,16 @@ TEST(Dataset, CorruptImageDataIsAnError) {
     io.seekp(45);  // inside the first IDAT chunk (after signature 8 + IHDR 25 + IDAT header 8)
     io.put('\x5a');
   }, "cam0/data.csv:3: image .*50000000.png cannot be decoded: corrupt chunk");
+}
+
+TEST(Dataset, BadRecordedPriorIsAnError) {
+  expectError("prior_too_large", [](const std::string& d) {
+    std::ofstream(d + "/dataset.yaml")
+        << "name: x\nestimator: {radar_rotation_prior_error_deg: [0, 190, 0]}\n";
+  }, "dataset.yaml:2:.*radar_rotation_prior_error_deg.*norm below 180");
+  expectError("prior_unknown_key", [](const std::string& d) {
+    std::ofstream(d + "/dataset.yaml") << "estimator: {radar_rotation_prior_deg: [0, 1, 0]}\n";
+  }, "dataset.yaml:1:.*radar_rotation_prior_deg");
 }
 
 TEST(Dataset, MissingCalibrationKeys) {

@@ -33,7 +33,7 @@ int runReplay(const std::vector<std::string>& args) {
   try {
     if (!p.parse(args)) return 0;
     const auto configs = parseConfigurationList(p.get("configs"));
-    const sim::EstimatorSettings settings = estimatorSettings(p);
+    sim::EstimatorSettings settings = estimatorSettings(p);  // options checked before reading
     const int jobs = p.has("jobs") ? static_cast<int>(p.getInt("jobs", 0, 64))
                                    : static_cast<int>(configs.size());
     const auto t0 = std::chrono::steady_clock::now();
@@ -44,6 +44,8 @@ int runReplay(const std::vector<std::string>& args) {
                 << estimator::radar::DopplerUpdateConfig().noise_variance
                 << " m²/s², unless --estimator-config sets radar.doppler.noise_variance\n";
     }
+    // the recording's prior (its scenario's), unless the command line gives one
+    settings = estimatorSettings(p, dataset.info().estimator);
     sim::RunPipeline pipeline(configs, dataset.calibration(), settings, jobs);
     const std::string name = p.has("name") ? p.get("name") : dataset.info().name;
     if (p.has("save-features")) pipeline.saveFeatureImages(p.get("out") + "/" + name);

@@ -93,6 +93,7 @@ DatasetInfo datasetInfo(const Scenario& s, const FlightRecord& flight) {
   info.drift_variant = s.expected.drift_variant;
   info.length_m = flight.length_m;
   info.duration_s = flight.duration_s;
+  info.estimator.radar_rotation_prior_error_deg = s.estimator.radar_rotation_prior_error_deg;
   return info;
 }
 

@@ -111,6 +111,11 @@ std::string infoYaml(const DatasetInfo& info) {
     << "drift_variant: " << info.drift_variant << "\n";
   if (info.length_m) o << "length_m: " << exact(*info.length_m) << "\n";
   if (info.duration_s) o << "duration_s: " << exact(*info.duration_s) << "\n";
+  const Eigen::Vector3d& e = info.estimator.radar_rotation_prior_error_deg;
+  o << "# the estimators' radar rotation prior: the mount in radar0/radar.yaml rotated by this\n"
+    << "# rotation vector (radar frame, degrees), as in the recorded scenario's live run\n"
+    << "estimator: {radar_rotation_prior_error_deg: [" << exact(e.x()) << ", " << exact(e.y())
+    << ", " << exact(e.z()) << "]}\n";
   return o.str();
 }
 
@@ -208,6 +213,8 @@ void readInfoYaml(const std::string& path, DatasetInfo& info) {
   double x = 0.0;
   if (r.optional("length_m", x, config::nonNegative())) info.length_m = x;
   if (r.optional("duration_s", x, config::nonNegative())) info.duration_s = x;
+  config::MapReader estimator = r.map("estimator");
+  readEstimatorSettings(estimator, info.estimator);
   r.finish();
   throwIfAny(diag);
 }

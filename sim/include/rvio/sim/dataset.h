@@ -37,6 +37,7 @@
 
 #include "rvio/messages.h"
 #include "rvio/sensors/radar_params.h"
+#include "rvio/sim/estimator_settings.h"
 #include "rvio/sim/message_stream.h"
 
 namespace rvio::sim {
@@ -69,6 +70,11 @@ struct DatasetInfo {
   uint64_t seed = 0;
   std::string drift_variant = "final";  ///< or "return_to_start"
   std::optional<double> length_m, duration_s;
+  /// The recorded scenario's `estimator:` section (the radar rotation prior error its live run
+  /// gave the estimators; dataset.yaml `estimator: {radar_rotation_prior_error_deg: [x, y, z]}`).
+  /// Replay starts from it, so it gives the live run's estimates; the command line replaces it.
+  /// Zero when absent (real data: the calibration files are the prior).
+  EstimatorSettings estimator;
 };
 
 /// One row of state_groundtruth_estimate0/data.csv.
