@@ -2,6 +2,8 @@
 // Kalman filter, gating, iteration on a nonlinear measurement, invalid measurements.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "rvio/estimator/update/iekf_update.h"
 #include "support/filter_fixtures.h"
 #include "support/numeric_diff.h"
@@ -167,6 +169,17 @@ void expectIdentical(const FilterState& a, const FilterState& b) {
   EXPECT_EQ(a.P, b.P);
 }
 
+/// A nonlinear measurement z of one feature's bearing: its unit vector's x and y.
+MeasurementFunction bearingMeasurement(int slot, const Vec2& z) {
+  return [slot, z](const FilterState& s, VecX& r, MatX& H) {
+    const Bearing& mu = s.features[slot].bearing;
+    r = mu.vector().head<2>() - z;
+    H = MatX::Zero(2, s.layout.dim());
+    H.block<2, 2>(0, s.layout.bearing(slot)) = mu.derivative().topRows<2>();
+    return true;
+  };
+}
+
 }  // namespace
 
 TEST(IekfUpdate, IteratingOnTheMeasuredFeatureOnlyEqualsFullStateIterations) {
@@ -176,13 +189,7 @@ TEST(IekfUpdate, IteratingOnTheMeasuredFeatureOnlyEqualsFullStateIterations) {
   const FilterState before = randomState(6, true, 21);
   const int slot = 4;
   const Vec2 z = before.features[slot].bearing.vector().head<2>() + Vec2(0.03, -0.02);
-  auto h = [&](const FilterState& s, VecX& r, MatX& H) {
-    const Bearing& mu = s.features[slot].bearing;
-    r = mu.vector().head<2>() - z;
-    H = MatX::Zero(2, s.layout.dim());
-    H.block<2, 2>(0, s.layout.bearing(slot)) = mu.derivative().topRows<2>();
-    return true;
-  };
+  const MeasurementFunction h = bearingMeasurement(slot, z);
   std::vector<FilterState> seen;
   IekfOptions o;
   o.chi2_threshold = 0.0;
@@ -268,4 +275,37 @@ TEST(IekfUpdate, CovarianceAfterAnUpdateIsTheBitsOfTheEigenExpression) {
       EXPECT_EQ(covarianceAfterUpdate(P, K, pht), expected) << n << " x " << m;
     }
   }
+}
+
+TEST(IekfUpdate, DeferredCovarianceFinishedLaterIsTheBitsOfTheImmediateUpdate) {
+  // A seed search keeps only the mean of each accepted seed and finishes the covariance of the
+  // one it keeps; that covariance, reset and symmetrisation included, must be the immediate one.
+  const FilterState before = randomState(6, true, 29);
+  const int slot = 2;
+  const Vec2 z = before.features[slot].bearing.vector().head<2>() + Vec2(0.02, 0.01);
+  const MeasurementFunction h = bearingMeasurement(slot, z);
+  const MatX R = 1e-4 * MatX::Identity(2, 2);
+  for (const bool joseph : {false, true}) {
+    IekfOptions o;
+    o.chi2_threshold = 0.0;
+    o.joseph_form = joseph;
+    o.measured_feature = slot;
+    FilterState immediate;
+    const UpdateResult res_now = iekfUpdate(before, immediate, R, h, o);
+    o.defer_covariance = true;
+    FilterState deferred;
+    const UpdateResult res = iekfUpdate(before, deferred, R, h, o);
+    ASSERT_EQ(res.status, UpdateStatus::kAccepted);
+    EXPECT_GE(res.iterations, 2);
+    EXPECT_EQ(res.delta, res_now.delta);
+    EXPECT_EQ(deferred.P.size(), 0);  // the mean only, until finished
+    finishCovariance(before, R, res, o, deferred);
+    expectIdentical(deferred, immediate);
+    EXPECT_NE(deferred.P, before.P);
+    EXPECT_EQ(res_now.pending.pht.size(), 0);  // nothing kept without defer_covariance
+  }
+  IekfOptions o;
+  o.defer_covariance = true;
+  FilterState x = before;
+  EXPECT_THROW(iekfUpdate(x, R, h, o), std::invalid_argument);  // would lose the prior's P
 }

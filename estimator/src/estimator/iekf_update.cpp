@@ -1,6 +1,7 @@
 #include "rvio/estimator/update/iekf_update.h"
 
 #include <Eigen/Cholesky>
+#include <stdexcept>
 
 namespace rvio::estimator {
 
@@ -104,6 +105,28 @@ void applyReset(const FilterState& prior, const VecX& delta, MatX& P) {
   }
 }
 
+namespace {
+
+/// The covariance after an update with the last linearisation (K = P Hᵀ S⁻¹), reset applied.
+MatX updatedCovariance(const FilterState& prior, const MatX& R, bool joseph_form,
+                       const MatX& pht, const MatX& H, const Eigen::LLT<MatX>& s_llt,
+                       const VecX& delta) {
+  const MatX& P = prior.P;
+  const MatX k = s_llt.solve(pht.transpose()).transpose();
+  MatX p_new;
+  if (joseph_form) {
+    MatX ikh = -k * H;
+    ikh.diagonal().array() += 1.0;
+    p_new = ikh * P * ikh.transpose() + k * R * k.transpose();
+  } else {
+    p_new = covarianceAfterUpdate(P, k, pht);
+  }
+  applyReset(prior, delta, p_new);
+  return p_new;
+}
+
+}  // namespace
+
 UpdateResult iekfUpdate(FilterState& x,
                         const MatX& R,
                         const MeasurementFunction& h,
@@ -116,6 +139,10 @@ UpdateResult iekfUpdate(const FilterState& prior,
                         const MatX& R,
                         const MeasurementFunction& h,
                         const IekfOptions& options) {
+  if (options.defer_covariance && &posterior == &prior) {
+    throw std::invalid_argument(
+        "iekfUpdate: defer_covariance needs a posterior apart from the prior");
+  }
   UpdateResult result;
   const MatX& P = prior.P;
   // The mean only: the iterations must not copy the covariance.
@@ -206,23 +233,27 @@ UpdateResult iekfUpdate(const FilterState& prior,
     result.status = UpdateStatus::kRejected;
     return result;
   }
-  // Covariance with the last linearisation: K = P Hᵀ S⁻¹.
-  const MatX k = s_llt.solve(pht.transpose()).transpose();
-  MatX p_new;
-  if (options.joseph_form) {
-    MatX ikh = -k * H;
-    ikh.diagonal().array() += 1.0;
-    p_new = ikh * P * ikh.transpose() + k * R * k.transpose();
-  } else {
-    p_new = covarianceAfterUpdate(P, k, pht);
-  }
-  applyReset(prior, e_i, p_new);
-  xi.P = std::move(p_new);
-  xi.symmetrize();
-  posterior = std::move(xi);  // last: `posterior` may be `prior`
   result.delta = e_i;
   result.status = UpdateStatus::kAccepted;
+  if (options.defer_covariance) {
+    result.pending.pht = std::move(pht);
+    result.pending.H = std::move(H);
+    result.pending.s_llt = std::move(s_llt);
+    posterior = std::move(xi);
+    return result;
+  }
+  xi.P = updatedCovariance(prior, R, options.joseph_form, pht, H, s_llt, e_i);
+  xi.symmetrize();
+  posterior = std::move(xi);  // last: `posterior` may be `prior`
   return result;
+}
+
+void finishCovariance(const FilterState& prior, const MatX& R, const UpdateResult& accepted,
+                      const IekfOptions& options, FilterState& posterior) {
+  const PendingCovariance& c = accepted.pending;
+  posterior.P = updatedCovariance(prior, R, options.joseph_form, c.pht, c.H, c.s_llt,
+                                  accepted.delta);
+  posterior.symmetrize();
 }
 
 }  // namespace rvio::estimator

@@ -149,25 +149,33 @@ ImageUpdateCounts updateImage(FilterState& x, std::vector<FeatureTrack>& tracks,
       worst = res.status;
       d2 = res.mahalanobis2;
     } else {
+      // The seeds' updates are means only; the covariance is computed for the one kept.
+      opt.defer_covariance = true;
       std::optional<FilterState> best;
+      UpdateResult best_res;
       std::optional<Vec2> best_px;
       for (const VecX& seed : seeds) {
         opt.initial_delta = seed;
         FilterState candidate;
-        const UpdateResult res = iekfUpdate(x, candidate, R, h, opt);
+        UpdateResult res = iekfUpdate(x, candidate, R, h, opt);
         if (res.status != UpdateStatus::kAccepted) {
           if (res.status == UpdateStatus::kGated) worst = res.status;
           continue;
         }
         const std::optional<Vec2> upx = camera.projectBearing(candidate.features[slot].bearing);
-        if (best_px && upx && (*upx - *best_px).norm() > 1.0) ambiguous = true;
+        if (best_px && upx && (*upx - *best_px).norm() > 1.0) {
+          ambiguous = true;  // final: the feature fails whatever the remaining seeds give
+          break;
+        }
         if (!best || res.mahalanobis2 < d2) {
           d2 = res.mahalanobis2;
           best_px = upx;
           best = std::move(candidate);
+          best_res = std::move(res);
         }
       }
       if (best && !ambiguous) {
+        finishCovariance(x, R, best_res, opt, *best);
         x = std::move(*best);
         accepted = true;
       }

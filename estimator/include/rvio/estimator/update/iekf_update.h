@@ -11,6 +11,7 @@
 // With max_iterations = 1 this is the plain EKF update.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <functional>
 
 #include "rvio/estimator/state/filter_state.h"
@@ -37,6 +38,11 @@ struct IekfOptions {
   /// stays at the prior, where h does not look) and the full x̂ ⊞ e is formed once, at the end:
   /// the same result without a full-state ⊞ per iteration. −1: h may read anything.
   int measured_feature = -1;
+  /// An accepted update gives `posterior` its mean only (P left empty) and keeps in
+  /// UpdateResult::pending what finishCovariance needs: a search over several seeds then
+  /// computes the covariance of the one it keeps, not of every accepted seed. Needs a posterior
+  /// apart from the prior (std::invalid_argument otherwise).
+  bool defer_covariance = false;
 };
 
 enum class UpdateStatus {
@@ -50,11 +56,19 @@ enum class UpdateStatus {
 
 const char* toString(UpdateStatus s);
 
+/// The last linearisation of an accepted update: P Hᵀ, H and the factor of S = H P Hᵀ + R.
+struct PendingCovariance {
+  MatX pht;
+  MatX H;
+  Eigen::LLT<MatX> s_llt;
+};
+
 struct UpdateResult {
   UpdateStatus status = UpdateStatus::kInvalid;
   double mahalanobis2 = 0.0;  ///< d² of the last iteration
   int iterations = 0;
   VecX delta;  ///< e*: the accepted correction (error-state vector), empty if rejected
+  PendingCovariance pending;  ///< filled for an accepted update with defer_covariance only
 };
 
 /// Updates `x` (mean and covariance) in place; `x` is untouched unless the result is accepted.
@@ -64,6 +78,11 @@ UpdateResult iekfUpdate(FilterState& x, const MatX& R, const MeasurementFunction
 /// search over several seeds keeps its prior without copying it, covariance included, per seed.
 UpdateResult iekfUpdate(const FilterState& prior, FilterState& posterior, const MatX& R,
                         const MeasurementFunction& h, const IekfOptions& options);
+
+/// The covariance of a deferred accepted update `accepted` of `prior` (same R and joseph_form as
+/// the update), written to `posterior`: the bits iekfUpdate would have given it.
+void finishCovariance(const FilterState& prior, const MatX& R, const UpdateResult& accepted,
+                      const IekfOptions& options, FilterState& posterior);
 
 /// P − K (P Hᵀ)ᵀ, the covariance after an update (before the reset). For m ≤ 2 measurement rows
 /// (an image patch, a radar point) element by element in the order of Eigen's GEMM kernel at a
