@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <opencv2/features2d.hpp>
 #include <stdexcept>
 #include <string>
@@ -112,6 +113,27 @@ TEST(VisionPatch, InvalidNearTheBorderAndForNonFinitePixels) {
   EXPECT_FALSE(MultilevelPatch::extract(pyr, Eigen::Vector2d(NAN, 50), 2).isValid(0));
   EXPECT_FALSE(MultilevelPatch::extract(pyr, Eigen::Vector2d(-1e9, 50), 2).isValid(0));
   EXPECT_DOUBLE_EQ(MultilevelPatch::extract(pyr, Eigen::Vector2d(50, 50), 2).score(0, 2), 0.0);
+}
+
+// An axis-aligned 8x8 bordered patch fits iff every sample x lies in [1, cols - 2) (and y in
+// [1, rows - 2)): with half-width 3.5 exactly centre x in [4.5, cols - 5.5), to the last bit.
+TEST(VisionPatch, AxisAlignedFitsIsExactAtEveryBorder) {
+  ImagePyramid pyr;
+  pyr.build(cv::Mat(80, 100, CV_8UC1, cv::Scalar(50)), 1);
+  const double lo = 4.5, hi_x = 94.5, hi_y = 74.5;
+  const double below = -std::numeric_limits<double>::infinity();
+  auto fits = [&](double x, double y) { return MultilevelPatch::fits(pyr, {x, y}, 0); };
+  EXPECT_TRUE(fits(lo, lo));
+  EXPECT_TRUE(fits(std::nextafter(hi_x, below), std::nextafter(hi_y, below)));
+  EXPECT_FALSE(fits(std::nextafter(lo, below), 40.0));
+  EXPECT_FALSE(fits(50.0, std::nextafter(lo, below)));
+  EXPECT_FALSE(fits(hi_x, 40.0));
+  EXPECT_FALSE(fits(50.0, hi_y));
+  EXPECT_FALSE(fits(NAN, 40.0));
+  EXPECT_FALSE(fits(50.0, std::numeric_limits<double>::infinity()));
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(lo, lo), Eigen::Vector2d(94.4, 74.4)}) {
+    EXPECT_TRUE(MultilevelPatch::extract(pyr, p, 0).isValid(0));  // and samples in bounds
+  }
 }
 
 // fits() is the sampling-free twin of extract()'s validity, including near every border.

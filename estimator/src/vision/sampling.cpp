@@ -105,6 +105,13 @@ bool gridFits(const cv::Mat& image,
   const double half = 0.5 * (n - 1);
   // the grid is a parallelogram: its four corners bound every sample
   const double max_x = image.cols - 2.0, max_y = image.rows - 2.0;
+  if (warp == Eigen::Matrix2d::Identity()) {
+    // the corners below then are centre ± half exactly (1·d + 0·d' = d): the same four tests
+    const double x_lo = centre.x() - half, x_hi = centre.x() + half;
+    const double y_lo = centre.y() - half, y_hi = centre.y() + half;
+    return x_lo >= 1.0 && y_lo >= 1.0 && x_hi >= 1.0 && y_hi >= 1.0 && x_lo < max_x &&
+           y_lo < max_y && x_hi < max_x && y_hi < max_y;
+  }
   for (int c = 0; c < 4; ++c) {
     const Eigen::Vector2d d((c & 1) ? half : -half, (c & 2) ? half : -half);
     const Eigen::Vector2d p = centre + warp * d;
