@@ -44,12 +44,13 @@ TEST(ImageUpdate, PhotometricJacobianMatchesNumericDerivativeOfInnovation) {
   for (const Vec2& c0 : {Vec2(100.0, 80.0), Vec2(200.0, 150.0), Vec2(150.0, 60.0)}) {
     const vision::MultilevelPatch patch = vision::MultilevelPatch::extract(pyr, c0, 2);
     ASSERT_TRUE(patch.isValidRange(0, 2));
+    const vision::PhotometricReference reference(patch, kI, popt.min_level, popt.max_level);
     FilterState x(StateLayout(2, false));
     x.features[1].active = true;
     x.features[1].bearing = Bearing::fromVector(cam.unproject(c0 + Vec2(0.4, -0.3)));
     VecX r;
     MatX H;
-    ASSERT_TRUE(photometricMeasurement(x, 1, patch, kI, pyr, cam, popt, 8.0, r, H));
+    ASSERT_TRUE(photometricMeasurement(x, 1, reference, pyr, cam, popt, 8.0, r, H));
     const int b = x.layout.bearing(1);
     // Only the two bearing entries of the feature's own slot are non-zero.
     EXPECT_EQ((H.leftCols(b).cwiseAbs().sum() + H.rightCols(H.cols() - b - 2).cwiseAbs().sum()),
@@ -59,7 +60,7 @@ TEST(ImageUpdate, PhotometricJacobianMatchesNumericDerivativeOfInnovation) {
       y.features[1].bearing = x.features[1].bearing.boxPlus(d);
       VecX ry;
       MatX hy;
-      EXPECT_TRUE(photometricMeasurement(y, 1, patch, kI, pyr, cam, popt, 8.0, ry, hy));
+      EXPECT_TRUE(photometricMeasurement(y, 1, reference, pyr, cam, popt, 8.0, ry, hy));
       return ry;
     };
     // Step of ~0.05 px: the residual is smooth at that scale (cubic sampling).

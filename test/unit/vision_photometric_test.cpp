@@ -265,3 +265,58 @@ TEST(VisionAlignment, SeedsSpanTheLongAxesOfTheUncertainty) {
   EXPECT_NEAR(max_dist, std::hypot(40.0, 20.0), 1e-9);
   EXPECT_EQ(alignmentSeeds(c, Eigen::Matrix2d::Constant(NAN)).size(), 1u);
 }
+
+namespace {
+
+void expectSameBits(const PhotometricReduction& a, const PhotometricReduction& b) {
+  EXPECT_EQ(a.valid, b.valid);
+  EXPECT_EQ(a.A_red, b.A_red);
+  EXPECT_EQ(a.b_red, b.b_red);
+  EXPECT_EQ(a.rms_error, b.rms_error);
+  EXPECT_EQ(a.gain, b.gain);
+  EXPECT_EQ(a.offset, b.offset);
+  EXPECT_EQ(a.num_rows, b.num_rows);
+}
+
+}  // namespace
+
+// One prepared reference serves every iteration: at any pixel, on any pyramid, its reduction is
+// that of a reference prepared on exactly the levels that could be sampled there (the prepared
+// sums when all could, the sums of the sampled levels' rows when some left the image).
+TEST(VisionPhotometric, PreparedReferenceGivesTheBitsOfTheLevelsSampled) {
+  const Scene s = makeScene({0.8, -0.4}, 1.2, 5.0);
+  const Eigen::Vector2d centre(180.0, 140.0);
+  const MultilevelPatch patch = MultilevelPatch::extract(s.ref, centre, 3);
+  ASSERT_TRUE(patch.isValidRange(0, 3));
+  const Eigen::Matrix2d warp = (Eigen::Matrix2d() << 1.05, 0.1, -0.08, 0.97).finished();
+  PhotometricOptions opt;
+  opt.huber_threshold = 4.0;  // some rows weighted
+  const PhotometricReference all(patch, warp, 0, 3);
+  const PhotometricReference fine(patch, warp, 0, 2);
+  const PhotometricReference finest(patch, warp, 0, 1);
+  // level 3 (8 level-0 px per pixel) leaves the image at x = 20, level 2 at x = 12
+  const PhotometricReduction inside = reducePhotometric(s.cur, all, centre, opt);
+  const PhotometricReduction near = reducePhotometric(s.cur, all, {20.0, 140.0}, opt);
+  const PhotometricReduction nearer = reducePhotometric(s.cur, all, {12.0, 140.0}, opt);
+  ASSERT_TRUE(inside.valid);
+  ASSERT_TRUE(near.valid);
+  ASSERT_TRUE(nearer.valid);
+  EXPECT_EQ(inside.num_rows, 4 * kPatchArea);
+  EXPECT_EQ(near.num_rows, 3 * kPatchArea);
+  EXPECT_EQ(nearer.num_rows, 2 * kPatchArea);
+  expectSameBits(near, reducePhotometric(s.cur, fine, {20.0, 140.0}, opt));
+  expectSameBits(nearer, reducePhotometric(s.cur, finest, {12.0, 140.0}, opt));
+  // stateless: the same again after other pixels; the one-shot form is the same reduction
+  expectSameBits(reducePhotometric(s.cur, all, centre, opt), inside);
+  opt.min_level = 0;
+  opt.max_level = 3;
+  expectSameBits(reducePhotometric(s.cur, patch, centre, warp, opt), inside);
+  // a current pyramid with fewer levels uses the ones it has
+  ImagePyramid two;
+  two.build(s.cur.level(0), 2);
+  expectSameBits(reducePhotometric(two, all, centre, opt),
+                 reducePhotometric(two, finest, centre, opt));
+  EXPECT_FALSE(reducePhotometric(s.cur, all, {2.0, 140.0}, opt).valid);  // no level fits
+  const PhotometricReference singular(patch, Eigen::Matrix2d::Zero(), 0, 3);
+  EXPECT_FALSE(reducePhotometric(s.cur, singular, centre, opt).valid);
+}

@@ -75,15 +75,16 @@ void resetPatchWarp(FilterState& x, int slot, FeatureTrack& track, const Pinhole
   }
 }
 
-bool photometricMeasurement(const FilterState& x, int slot, const vision::MultilevelPatch& patch,
-                            const Eigen::Matrix2d& warp, const vision::ImagePyramid& pyramid, const PinholeCamera& camera,
+bool photometricMeasurement(const FilterState& x, int slot,
+                            const vision::PhotometricReference& reference,
+                            const vision::ImagePyramid& pyramid, const PinholeCamera& camera,
                             const vision::PhotometricOptions& options, double border_px,
                             VecX& residual, MatX& H) {
   Eigen::Matrix2d j_pix;
   const std::optional<Vec2> px = camera.projectBearing(x.features[slot].bearing, &j_pix);
   if (!px || !camera.inImage(*px, border_px)) return false;
   const vision::PhotometricReduction red =
-      vision::reducePhotometric(pyramid, patch, *px, warp, options);
+      vision::reducePhotometric(pyramid, reference, *px, options);
   if (!red.valid) return false;
   residual = red.b_red;
   H.setZero(2, x.layout.dim());
@@ -126,9 +127,12 @@ ImageUpdateCounts updateImage(FilterState& x, std::vector<FeatureTrack>& tracks,
       seeds.push_back(seed);
     }
 
+    // the reference rows are the same at every iteration and seed
+    const vision::PhotometricReference reference(track.patch, warp, popt.min_level,
+                                                 popt.max_level);
     auto h = [&](const FilterState& s, VecX& r, MatX& H) {
-      return photometricMeasurement(s, slot, track.patch, warp, pyramid, camera, popt,
-                                    cfg.border_px, r, H);
+      return photometricMeasurement(s, slot, reference, pyramid, camera, popt, cfg.border_px, r,
+                                    H);
     };
     IekfOptions opt;
     opt.max_iterations = cfg.iekf_max_iterations;

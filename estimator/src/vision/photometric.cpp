@@ -9,26 +9,20 @@
 namespace rvio::estimator::vision {
 namespace {
 
-constexpr int kMaxRows = kMaxPyramidLevels * kPatchArea;
-
-/// The stacked rows of one linearisation: reference P, current I, d I / d c (level-0 pixels).
+/// The stacked intensities of one patch error: reference P, current I.
 struct Rows {
   int n = 0;
-  float ref[kMaxRows];
-  float cur[kMaxRows];
-  double jx[kMaxRows];
-  double jy[kMaxRows];
+  float ref[PhotometricReference::kMaxRows];
+  float cur[PhotometricReference::kMaxRows];
 };
 
-/// Fills `rows` with the usable levels in [min_level, max_level]; the Jacobian (without gain)
-/// only if `with_jacobian` (a patch error needs the intensities alone).
+/// Fills `rows` with the usable levels in [min_level, max_level].
 void collectRows(const ImagePyramid& current,
                  const MultilevelPatch& reference,
                  const Eigen::Vector2d& pixel0,
                  const Eigen::Matrix2d& warp,
                  int min_level,
                  int max_level,
-                 bool with_jacobian,
                  Rows& rows) {
   rows.n = 0;
   if (!pixel0.allFinite() || current.empty()) return;
@@ -42,49 +36,131 @@ void collectRows(const ImagePyramid& current,
       continue;
     }
     const Patch& p = reference.level(l);
-    if (!with_jacobian) {
-      std::copy(p.intensity.begin(), p.intensity.end(), rows.ref + rows.n);
-      rows.n += kPatchArea;
-      continue;
-    }
-    const double s = ImagePyramid::scale(l);
-    for (int k = 0; k < kPatchArea; ++k) {
-      const int r = rows.n + k;
-      rows.ref[r] = p.intensity[k];
-      // image-coordinate gradient W^-T g, per level-0 pixel
-      rows.jx[r] = s * (w_inv_t(0, 0) * p.dx[k] + w_inv_t(0, 1) * p.dy[k]);
-      rows.jy[r] = s * (w_inv_t(1, 0) * p.dx[k] + w_inv_t(1, 1) * p.dy[k]);
-    }
+    std::copy(p.intensity.begin(), p.intensity.end(), rows.ref + rows.n);
     rows.n += kPatchArea;
   }
 }
 
 }  // namespace
 
+void PhotometricReference::Sums::compute(const float* ref,
+                                         const double* jx,
+                                         const double* jy,
+                                         int rows) {
+  n = rows;
+  if (n == 0) return;
+  mean_p = 0.0;
+  for (int k = 0; k < n; ++k) mean_p += ref[k];
+  mean_p /= n;
+  var_p = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double dp = ref[k] - mean_p;
+    var_p += dp * dp;
+  }
+  mean_jx = 0.0, mean_jy = 0.0, pj_x = 0.0, pj_y = 0.0;
+  for (int k = 0; k < n; ++k) {
+    mean_jx += jx[k];
+    mean_jy += jy[k];
+    const double dp = ref[k] - mean_p;
+    pj_x += dp * jx[k];
+    pj_y += dp * jy[k];
+  }
+  mean_jx /= n;
+  mean_jy /= n;
+}
+
+PhotometricReference::PhotometricReference(const MultilevelPatch& reference,
+                                           const Eigen::Matrix2d& warp,
+                                           int min_level,
+                                           int max_level)
+    : warp_(warp) {
+  const Eigen::Matrix2d w_inv_t = warp.inverse().transpose();
+  usable_ = w_inv_t.allFinite();
+  if (!usable_) return;
+  const int last = std::min(max_level, reference.numLevels() - 1);
+  for (int l = std::max(min_level, 0); l <= last; ++l) {
+    if (!reference.isValid(l)) continue;
+    const Patch& p = reference.level(l);
+    const double s = ImagePyramid::scale(l);
+    const int first = kPatchArea * num_levels_;
+    for (int k = 0; k < kPatchArea; ++k) {
+      const int r = first + k;
+      ref_[r] = p.intensity[k];
+      // image-coordinate gradient W^-T g, per level-0 pixel
+      jx_[r] = s * (w_inv_t(0, 0) * p.dx[k] + w_inv_t(0, 1) * p.dy[k]);
+      jy_[r] = s * (w_inv_t(1, 0) * p.dx[k] + w_inv_t(1, 1) * p.dy[k]);
+    }
+    levels_[num_levels_++] = l;
+  }
+  all_.compute(ref_, jx_, jy_, kPatchArea * num_levels_);
+}
+
 PhotometricReduction reducePhotometric(const ImagePyramid& current,
                                        const MultilevelPatch& reference,
                                        const Eigen::Vector2d& pixel0,
                                        const Eigen::Matrix2d& warp,
                                        const PhotometricOptions& options) {
+  return reducePhotometric(
+      current,
+      PhotometricReference(reference, warp, options.min_level, options.max_level),
+      pixel0,
+      options);
+}
+
+PhotometricReduction reducePhotometric(const ImagePyramid& current,
+                                       const PhotometricReference& reference,
+                                       const Eigen::Vector2d& pixel0,
+                                       const PhotometricOptions& options) {
+  using R = PhotometricReference;
   PhotometricReduction out;
-  Rows rows;
-  collectRows(current, reference, pixel0, warp, options.min_level, options.max_level, true, rows);
-  const int n = rows.n;
+  if (!pixel0.allFinite() || current.empty() || !reference.usable_) return out;
+  // the current image's rows; levels whose samples leave it are skipped
+  float cur[R::kMaxRows];
+  bool used[kMaxPyramidLevels];
+  int n = 0;
+  for (int i = 0; i < reference.num_levels_; ++i) {
+    const int l = reference.levels_[i];
+    used[i] =
+        l < current.numLevels() &&
+        detail::sampleGrid(
+            current.level(l), current.toLevel(pixel0, l), reference.warp_, kPatchSize, cur + n);
+    if (used[i]) n += kPatchArea;
+  }
   if (n == 0) return out;
+  // every level used: the prepared rows and sums; else those of the levels used
+  const float* ref = reference.ref_;
+  const double* jx = reference.jx_;
+  const double* jy = reference.jy_;
+  const R::Sums* sums = &reference.all_;
+  float sub_ref[R::kMaxRows];
+  double sub_jx[R::kMaxRows], sub_jy[R::kMaxRows];
+  R::Sums sub;
+  if (n != reference.all_.n) {
+    int at = 0;
+    for (int i = 0; i < reference.num_levels_; ++i) {
+      if (!used[i]) continue;
+      const int first = kPatchArea * i;
+      std::copy(ref + first, ref + first + kPatchArea, sub_ref + at);
+      std::copy(jx + first, jx + first + kPatchArea, sub_jx + at);
+      std::copy(jy + first, jy + first + kPatchArea, sub_jy + at);
+      at += kPatchArea;
+    }
+    sub.compute(sub_ref, sub_jx, sub_jy, n);
+    ref = sub_ref;
+    jx = sub_jx;
+    jy = sub_jy;
+    sums = &sub;
+  }
+  const double mean_p = sums->mean_p, var_p = sums->var_p;
 
   // brightness fit I ~ a P + b (least squares), a clamped from below
-  double mean_p = 0.0, mean_i = 0.0;
-  for (int k = 0; k < n; ++k) {
-    mean_p += rows.ref[k];
-    mean_i += rows.cur[k];
-  }
-  mean_p /= n;
+  double mean_i = 0.0;
+  for (int k = 0; k < n; ++k) mean_i += cur[k];
   mean_i /= n;
-  double var_p = 0.0, cov_pi = 0.0;
+  double cov_pi = 0.0;
   for (int k = 0; k < n; ++k) {
-    const double dp = rows.ref[k] - mean_p;
-    var_p += dp * dp;
-    cov_pi += dp * (rows.cur[k] - mean_i);
+    const double dp = ref[k] - mean_p;
+    cov_pi += dp * (cur[k] - mean_i);
   }
   if (var_p < 1e-6 * n) return out;  // flat reference: no gain observable, no gradient either
   double a = cov_pi / var_p;
@@ -93,27 +169,18 @@ PhotometricReduction reducePhotometric(const ImagePyramid& current,
   const double b = mean_i - a * mean_p;
 
   // Jacobian a * grad, projected orthogonally to the fitted directions {1, P - mean P}
-  double mean_jx = 0.0, mean_jy = 0.0, pj_x = 0.0, pj_y = 0.0;
-  for (int k = 0; k < n; ++k) {
-    mean_jx += rows.jx[k];
-    mean_jy += rows.jy[k];
-    const double dp = rows.ref[k] - mean_p;
-    pj_x += dp * rows.jx[k];
-    pj_y += dp * rows.jy[k];
-  }
-  mean_jx /= n;
-  mean_jy /= n;
-  const double beta_x = gain_free ? pj_x / var_p : 0.0;
-  const double beta_y = gain_free ? pj_y / var_p : 0.0;
+  const double mean_jx = sums->mean_jx, mean_jy = sums->mean_jy;
+  const double beta_x = gain_free ? sums->pj_x / var_p : 0.0;
+  const double beta_y = gain_free ? sums->pj_y / var_p : 0.0;
 
   // weighted normal equations of A = -J:  M = A^T A, g = A^T e
   double m00 = 0.0, m01 = 0.0, m11 = 0.0, g0 = 0.0, g1 = 0.0, sq = 0.0;
   for (int k = 0; k < n; ++k) {
-    const double e = rows.cur[k] - a * rows.ref[k] - b;
+    const double e = cur[k] - a * ref[k] - b;
     sq += e * e;
-    const double dp = rows.ref[k] - mean_p;
-    const double ax = -a * (rows.jx[k] - mean_jx - beta_x * dp);
-    const double ay = -a * (rows.jy[k] - mean_jy - beta_y * dp);
+    const double dp = ref[k] - mean_p;
+    const double ax = -a * (jx[k] - mean_jx - beta_x * dp);
+    const double ay = -a * (jy[k] - mean_jy - beta_y * dp);
     double w = 1.0;
     if (options.use_huber && std::abs(e) > options.huber_threshold) {
       w = options.huber_threshold / std::abs(e);
@@ -150,7 +217,7 @@ std::optional<double> patchError(const ImagePyramid& current,
                                  int min_level,
                                  int max_level) {
   Rows rows;
-  collectRows(current, reference, pixel0, warp, min_level, max_level, false, rows);
+  collectRows(current, reference, pixel0, warp, min_level, max_level, rows);
   if (rows.n == 0) return std::nullopt;
   double sq = 0.0;
   for (int start = 0; start < rows.n; start += kPatchArea) {

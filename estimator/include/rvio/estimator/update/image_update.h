@@ -61,9 +61,10 @@ Eigen::Matrix2d patchWarp(const FilterState& x, int slot, const FeatureTrack& tr
 /// Starts a fresh reference patch for a track: warp reset, reference pixel Jacobian stored.
 void resetPatchWarp(FilterState& x, int slot, FeatureTrack& track, const PinholeCamera& camera);
 
-/// The measurement function of slot `slot` on `pyramid` (exposed for the Jacobian tests).
-bool photometricMeasurement(const FilterState& x, int slot, const vision::MultilevelPatch& patch,
-                            const Eigen::Matrix2d& warp,
+/// The measurement function of slot `slot` on `pyramid` (exposed for the Jacobian tests): the
+/// reduction of `reference` (its patch, warp and levels) at the slot's predicted pixel.
+bool photometricMeasurement(const FilterState& x, int slot,
+                            const vision::PhotometricReference& reference,
                             const vision::ImagePyramid& pyramid, const PinholeCamera& camera,
                             const vision::PhotometricOptions& options, double border_px,
                             VecX& residual, MatX& H);

@@ -44,6 +44,38 @@ struct PhotometricReduction {
   bool valid = false;      ///< false: no usable level, flat reference, or singular A
 };
 
+/// The reference side of reducePhotometric for one patch, warp and level range: the rows P_k and
+/// 0.5^l W^-T g_k of the valid levels and their sums (means of P and of the gradient, variance of
+/// P, gradient-P covariance). An update's iterations and seeds then sample only the current image.
+class PhotometricReference {
+ public:
+  static constexpr int kMaxRows = kMaxPyramidLevels * kPatchArea;
+
+  PhotometricReference(const MultilevelPatch& reference,
+                       const Eigen::Matrix2d& warp,
+                       int min_level,
+                       int max_level);
+
+ private:
+  friend PhotometricReduction reducePhotometric(const ImagePyramid&,
+                                                const PhotometricReference&,
+                                                const Eigen::Vector2d&,
+                                                const PhotometricOptions&);
+  struct Sums {
+    int n = 0;
+    double mean_p = 0.0, var_p = 0.0, mean_jx = 0.0, mean_jy = 0.0, pj_x = 0.0, pj_y = 0.0;
+    void compute(const float* ref, const double* jx, const double* jy, int rows);
+  };
+  Eigen::Matrix2d warp_;
+  bool usable_ = false;  ///< W invertible
+  int num_levels_ = 0;
+  int levels_[kMaxPyramidLevels] = {};  ///< the valid levels, ascending; rows in this order
+  float ref_[kMaxRows];
+  double jx_[kMaxRows];
+  double jy_[kMaxRows];
+  Sums all_;  ///< over every level's rows
+};
+
 /// Computes the reduction at the level-0 pixel `pixel0` with warp `warp` (reference patch
 /// coordinates -> current image). Levels in [min_level, max_level] whose reference patch is
 /// invalid or whose samples leave the current image are skipped. Never throws.
@@ -51,6 +83,12 @@ PhotometricReduction reducePhotometric(const ImagePyramid& current,
                                        const MultilevelPatch& reference,
                                        const Eigen::Vector2d& pixel0,
                                        const Eigen::Matrix2d& warp,
+                                       const PhotometricOptions& options = {});
+/// The same reduction (the same bits) with the reference side prepared; `options` supplies the
+/// gain and Huber settings, the levels and warp are the reference's.
+PhotometricReduction reducePhotometric(const ImagePyramid& current,
+                                       const PhotometricReference& reference,
+                                       const Eigen::Vector2d& pixel0,
                                        const PhotometricOptions& options = {});
 
 /// ROVIO's patch error: RMS over the levels in [min_level, max_level] of
