@@ -160,3 +160,48 @@ TEST(FaultRun, RadarExtrinsicPrior80DegreesOffConvergesInRadvio) {
 }
 
 }  // namespace
+
+namespace {
+
+// A recording keeps the scenario's faults (its folder is the undamaged stream): replay damages it
+// as the live run did, to the same estimates and injector counts; --no-faults replays it whole.
+TEST(FaultRun, ReplayOfARecordingAppliesTheRecordedFaults) {
+  const std::string dir = kTmp + "/replayed";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text = kBase;
+  text.replace(text.find("name: faults_short"), 18, "name: replayed");
+  const std::string file = dir + "/replayed.yaml";
+  std::ofstream(file) << text << "faults:\n"
+                      << "  camera_blackout: {start_s: 3, end_s: 4}\n"
+                      << "  drop: {imu: 0.01, camera: 0.05, radar: 0.1}\n"
+                      << "  duplicate: {imu: 0.01, radar: 0.1}\n"
+                      << "  time_offset_s: {camera: 0.02, radar: -0.03}\n";
+  auto r = radvio({"run", file, "--out", dir + "/live", "--configs", "rio,radvio", "--no-figures"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = radvio({"record", file, "--out", dir + "/data"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("radvio replay applies"), std::string::npos) << r.output;
+  r = radvio({"replay", dir + "/data", "--out", dir + "/replay", "--configs", "rio,radvio",
+              "--no-figures"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("faults injected:"), std::string::npos) << r.output;
+  const std::string live = dir + "/live/replayed/", replay = dir + "/replay/replayed/";
+  for (const char* name : {"rio.tum", "radvio.tum", "radvio_updates.csv"}) {
+    EXPECT_EQ(readFile(live + name), readFile(replay + name)) << name;
+  }
+  const RunMetrics live_m = rvio::eval::readRunMetrics(live + "metrics.json");
+  const RunMetrics replay_m = rvio::eval::readRunMetrics(replay + "metrics.json");
+  EXPECT_EQ(live_m.faults, replay_m.faults);
+  EXPECT_GT(injected(live_m, "dropped_radar"), 0);
+  EXPECT_GT(injected(live_m, "camera_blackout_images"), 0);
+
+  r = radvio({"replay", dir + "/data", "--out", dir + "/whole", "--configs", "radvio",
+              "--no-figures", "--no-faults"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("faults injected:"), std::string::npos) << r.output;
+  EXPECT_NE(readFile(live + "radvio.tum"), readFile(dir + "/whole/replayed/radvio.tum"));
+  EXPECT_TRUE(rvio::eval::readRunMetrics(dir + "/whole/replayed/metrics.json").faults.empty());
+}
+
+}  // namespace

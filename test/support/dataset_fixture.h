@@ -43,6 +43,8 @@ inline void writeSmallDataset(const std::string& dir, std::vector<ImuSample>* im
   info.drift_variant = "return_to_start";
   info.length_m = 1.0 / 3.0;
   info.estimator.radar_rotation_prior_error_deg = {1.0 / 3, -80.0, 1e-3};
+  info.faults.drop_probability = {0.0, 0.25, 1.0 / 3};
+  info.faults.camera_blackout = FaultInterval{1.5, 2.0};
   DatasetWriter w(dir, info, calibration());
   for (int k = 0; k <= 20; ++k) {
     ImuSample s;

@@ -50,6 +50,10 @@ TEST(Dataset, RoundTripIsBitExact) {
   EXPECT_EQ(*reader.info().length_m, 1.0 / 3.0);
   EXPECT_EQ(reader.info().estimator.radar_rotation_prior_error_deg,
             Eigen::Vector3d(1.0 / 3, -80.0, 1e-3));  // bit for bit
+  EXPECT_EQ(reader.info().faults.drop_probability[2], 1.0 / 3);
+  ASSERT_TRUE(reader.info().faults.camera_blackout);
+  EXPECT_EQ(reader.info().faults.camera_blackout->end_s, 2.0);
+  EXPECT_FALSE(reader.info().faults.radar_outage);
   const DatasetCalibration c = calibration(), r = reader.calibration();
   EXPECT_EQ(r.camera->width, 16);
   EXPECT_EQ(r.camera->fx, 8.25);
@@ -395,7 +399,7 @@ TEST(Dataset, CorruptImageDataIsAnError) {
   }, "cam0/data.csv:3: image .*50000000.png cannot be decoded: corrupt chunk");
 }
 
-TEST(Dataset, BadRecordedPriorIsAnError) {
+TEST(Dataset, BadRecordedPriorOrFaultsAreAnError) {
   expectError("prior_too_large", [](const std::string& d) {
     std::ofstream(d + "/dataset.yaml")
         << "name: x\nestimator: {radar_rotation_prior_error_deg: [0, 190, 0]}\n";
@@ -403,6 +407,9 @@ TEST(Dataset, BadRecordedPriorIsAnError) {
   expectError("prior_unknown_key", [](const std::string& d) {
     std::ofstream(d + "/dataset.yaml") << "estimator: {radar_rotation_prior_deg: [0, 1, 0]}\n";
   }, "dataset.yaml:1:.*radar_rotation_prior_deg");
+  expectError("bad_fault", [](const std::string& d) {
+    std::ofstream(d + "/dataset.yaml") << "faults: {drop: {radar: 1.5}}\n";
+  }, "dataset.yaml:1:.*radar");
 }
 
 TEST(Dataset, MissingCalibrationKeys) {

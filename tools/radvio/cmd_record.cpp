@@ -26,8 +26,8 @@ int runRecord(const std::vector<std::string>& args) {
     if (!p.has("out")) throw UsageError("--out DATASET is required");
     sim::Scenario scenario = sim::loadScenario(p.positionals()[0]);
     if (scenario.faults.any()) {
-      std::printf("note: the scenario's faults: are applied by radvio run only; the recording is "
-                  "the undamaged stream\n");
+      std::printf("note: the recording is the undamaged stream; dataset.yaml keeps the "
+                  "scenario's faults:, which radvio replay applies (--no-faults: it does not)\n");
     }
     if (p.has("seed")) {
       scenario.seed = static_cast<uint64_t>(p.getInt("seed", 0, 9'000'000'000'000'000'000LL));

@@ -28,7 +28,9 @@ int runReplay(const std::vector<std::string>& args) {
               "Same estimates for every N (default: one thread per configuration)")
       .flag("save-features", "write each image with the tracked features drawn on it (PNG) "
                              "into DIR/<name>/features/<config>/")
-      .flag("no-figures", "skip the matplotlib figures");
+      .flag("no-figures", "skip the matplotlib figures")
+      .flag("no-faults", "ignore the recorded scenario's faults: (dataset.yaml) and replay the "
+                         "undamaged stream");
   addEstimatorOptions(p);
   try {
     if (!p.parse(args)) return 0;
@@ -49,7 +51,12 @@ int runReplay(const std::vector<std::string>& args) {
     sim::RunPipeline pipeline(configs, dataset.calibration(), settings, jobs);
     const std::string name = p.has("name") ? p.get("name") : dataset.info().name;
     if (p.has("save-features")) pipeline.saveFeatureImages(p.get("out") + "/" + name);
-    dataset.play(pipeline);
+    // the recorded scenario's faults, damaging the stream as in its live run
+    const sim::FaultSettings no_faults;
+    const sim::FaultSettings& recorded = p.has("no-faults") ? no_faults : dataset.info().faults;
+    sim::FaultInjector faults(recorded, dataset.info().seed, pipeline);
+    dataset.play(faults);
+    faults.finish();
     pipeline.finish();
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -65,6 +72,8 @@ int runReplay(const std::vector<std::string>& args) {
     run.duration_s = dataset.info().duration_s;
     if (run.duration_s && wall_s > 0) run.real_time_factor = *run.duration_s / wall_s;
     run.drift_variant = dataset.info().drift_variant;
+    run.faults = faults.counts();
+    if (recorded.any()) printFaultReport(faults.counts());
     if (dataset.calibration().radar) {
       eval::ExtrinsicRecord truth;
       truth.p_BR_B = dataset.calibration().T_BR.p_BS_B;

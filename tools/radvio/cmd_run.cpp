@@ -24,12 +24,6 @@ void writeProgress(const std::string& path, const sim::FlightProgress& p) {
   std::rename(tmp.c_str(), path.c_str());
 }
 
-void printFaultReport(const sim::FaultCounts& counts) {
-  std::string line;
-  for (const auto& [name, n] : counts) line += " " + name + "=" + std::to_string(n);
-  std::printf("  faults injected:%s\n", line.empty() ? " none happened" : line.c_str());
-}
-
 int runRun(const std::vector<std::string>& args) {
   ArgParser p("radvio run",
               "Fly a scenario (physics, controller, IMU, camera, radar on one clock) and feed the\n"

@@ -64,6 +64,12 @@ sim::EstimatorSettings estimatorSettings(const ArgParser& p, sim::EstimatorSetti
   return base;
 }
 
+void printFaultReport(const sim::FaultCounts& counts) {
+  std::string line;
+  for (const auto& [name, n] : counts) line += " " + name + "=" + std::to_string(n);
+  std::printf("  faults injected:%s\n", line.empty() ? " none happened" : line.c_str());
+}
+
 namespace {
 std::string cell(const std::optional<double>& x, const char* format) {
   if (!x) return "-";

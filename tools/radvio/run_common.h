@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "args.h"
+#include "rvio/sim/faults.h"
 #include "rvio/sim/run_pipeline.h"
 
 namespace rvio::tools {
@@ -19,6 +20,9 @@ extern const char* const kEstimatorConfigHelp;
 /// `base` with the options of addEstimatorOptions applied; throws UsageError on a bad value and
 /// config::ConfigError on a bad --estimator-config file.
 sim::EstimatorSettings estimatorSettings(const ArgParser& p, sim::EstimatorSettings base = {});
+
+/// Prints "  faults injected: name=n ..." (or that none happened).
+void printFaultReport(const sim::FaultCounts& counts);
 
 /// Writes the run folder (metrics.json, TUM files, CSVs), draws its figures unless `figures` is
 /// false, and prints one line per configuration. Returns the metrics.

@@ -94,6 +94,7 @@ DatasetInfo datasetInfo(const Scenario& s, const FlightRecord& flight) {
   info.length_m = flight.length_m;
   info.duration_s = flight.duration_s;
   info.estimator.radar_rotation_prior_error_deg = s.estimator.radar_rotation_prior_error_deg;
+  info.faults = s.faults;
   return info;
 }
 

@@ -116,6 +116,14 @@ std::string infoYaml(const DatasetInfo& info) {
     << "# rotation vector (radar frame, degrees), as in the recorded scenario's live run\n"
     << "estimator: {radar_rotation_prior_error_deg: [" << exact(e.x()) << ", " << exact(e.y())
     << ", " << exact(e.z()) << "]}\n";
+  if (info.faults.any()) {
+    YAML::Emitter faults;
+    faults << YAML::BeginMap << YAML::Key << "faults" << YAML::Value << YAML::BeginMap;
+    writeFaultSettings(faults, info.faults);
+    faults << YAML::EndMap << YAML::EndMap;
+    o << "# the recorded scenario's faults, applied to this undamaged stream by radvio replay\n"
+      << faults.c_str() << "\n";
+  }
   return o.str();
 }
 
@@ -215,6 +223,8 @@ void readInfoYaml(const std::string& path, DatasetInfo& info) {
   if (r.optional("duration_s", x, config::nonNegative())) info.duration_s = x;
   config::MapReader estimator = r.map("estimator");
   readEstimatorSettings(estimator, info.estimator);
+  config::MapReader faults = r.map("faults");
+  readFaultSettings(faults, info.faults);
   r.finish();
   throwIfAny(diag);
 }

@@ -38,6 +38,7 @@
 #include "rvio/messages.h"
 #include "rvio/sensors/radar_params.h"
 #include "rvio/sim/estimator_settings.h"
+#include "rvio/sim/faults.h"
 #include "rvio/sim/message_stream.h"
 
 namespace rvio::sim {
@@ -75,6 +76,10 @@ struct DatasetInfo {
   /// Replay starts from it, so it gives the live run's estimates; the command line replaces it.
   /// Zero when absent (real data: the calibration files are the prior).
   EstimatorSettings estimator;
+  /// The recorded scenario's `faults:` section. The folder holds the undamaged stream (a dataset
+  /// has sorted, unique stamps); replay applies the faults to it as the live run did, with the
+  /// recorded seed, unless told not to (`radvio replay --no-faults`).
+  FaultSettings faults;
 };
 
 /// One row of state_groundtruth_estimate0/data.csv.
