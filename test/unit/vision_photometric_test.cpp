@@ -210,13 +210,49 @@ TEST(VisionPhotometric, DiscriminativenessGivenTheMatchErrorEqualsTheFullTest) {
       const bool full = isDiscriminative(s.cur, f.patch, f.pixel, kIdentity, probes, 1, 2);
       const std::optional<double> e = patchError(s.cur, f.patch, f.pixel, kIdentity, 1, 2);
       ASSERT_TRUE(e);
-      EXPECT_EQ(isDiscriminativeGivenMatchError(s.cur, f.patch, *e, kIdentity, probes, 1, 2),
-                full);
+      EXPECT_EQ(isDiscriminativeGivenMatchError(s.cur, f.patch, *e, kIdentity, probes, 1, 2), full);
       discriminative += full ? 1 : 0;
     }
   }
   EXPECT_GT(discriminative, 0);
   EXPECT_LT(discriminative, 3 * static_cast<int>(s.features.size()));  // both outcomes occur
+}
+
+// The test stops once its answer is known; that answer is the count over every probe, for any
+// min_count, ratio and probe order (probes off the image never count).
+TEST(VisionPhotometric, DiscriminativenessIsTheCountOverAllProbes) {
+  const Scene s = makeScene(Eigen::Vector2d(0.4, 0.1));
+  int outcomes[2] = {0, 0};
+  for (const DetectedFeature& f : s.features) {
+    const std::vector<Eigen::Vector2d> probes = {f.pixel + Eigen::Vector2d(0.3, 0),
+                                                 f.pixel - Eigen::Vector2d(2.0, 0),
+                                                 Eigen::Vector2d(-100.0, 0.0),
+                                                 f.pixel + Eigen::Vector2d(0, 0.5),
+                                                 f.pixel - Eigen::Vector2d(0, 4.0),
+                                                 f.pixel + Eigen::Vector2d(1.0, 1.0)};
+    const double match = *patchError(s.cur, f.patch, f.pixel, kIdentity, 1, 2);
+    for (double ratio : {0.5, 1.1, 2.0, 4.0}) {
+      for (int min_count = 0; min_count <= 7; ++min_count) {
+        DiscriminativenessOptions o;
+        o.ratio = ratio;
+        o.min_count = min_count;
+        const double threshold = ratio * std::max(match, o.error_floor);
+        int count = 0;
+        for (const Eigen::Vector2d& p : probes) {
+          const std::optional<double> e = patchError(s.cur, f.patch, p, kIdentity, 1, 2);
+          count += e && *e > threshold ? 1 : 0;
+        }
+        const bool expected = count >= min_count;
+        EXPECT_EQ(
+            isDiscriminativeGivenMatchError(s.cur, f.patch, match, kIdentity, probes, 1, 2, o),
+            expected)
+            << ratio << " " << min_count;
+        ++outcomes[expected];
+      }
+    }
+  }
+  EXPECT_GT(outcomes[0], 0);
+  EXPECT_GT(outcomes[1], 0);
 }
 
 // A textured match is discriminative; on vertical stripes of period 8 px the probes one period

@@ -260,8 +260,12 @@ bool isDiscriminativeGivenMatchError(const ImagePyramid& current,
                                      int max_level,
                                      const DiscriminativenessOptions& options) {
   const double threshold = options.ratio * std::max(match_error, options.error_floor);
+  // stops as soon as the answer is known: min_count reached, or out of reach
   int count = 0;
+  int left = static_cast<int>(probes.size());
   for (const Eigen::Vector2d& probe : probes) {
+    if (count >= options.min_count || count + left < options.min_count) break;
+    --left;
     const std::optional<double> e =
         patchError(current, reference, probe, warp, min_level, max_level);
     if (e && *e > threshold) ++count;

@@ -110,7 +110,7 @@ struct DiscriminativenessOptions {
 /// ROVIO's discriminativeness test: the match at `pixel0` is unambiguous if at least min_count of
 /// the `probes` (level-0 pixels, e.g. the 4 pixels of bearing +-0.02 along both tangent axes) have
 /// a patch error larger than ratio x max(error at the match, error_floor). Unusable probes do not
-/// count.
+/// count. Probes are evaluated in order only until the answer is known.
 bool isDiscriminative(const ImagePyramid& current,
                       const MultilevelPatch& reference,
                       const Eigen::Vector2d& pixel0,
