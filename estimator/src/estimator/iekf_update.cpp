@@ -168,10 +168,13 @@ UpdateResult iekfUpdate(const FilterState& prior,
     }
   };
   relinearise();
+  // the iterations' temporaries, allocated once per update
   VecX r;
   MatX H;
   MatX pht;
+  MatX s;
   Eigen::LLT<MatX> s_llt;
+  VecX nu, s_inv_nu, e_next;
   bool converged = false;
   const int max_it = std::max(1, options.max_iterations);
   for (int it = 0; it < max_it; ++it) {
@@ -193,7 +196,7 @@ UpdateResult iekfUpdate(const FilterState& prior,
       pht.noalias() =
           P.middleCols(span.first, span.width) * H.middleCols(span.first, span.width).transpose();
     }
-    MatX s = R;
+    s = R;
     if (span.width > 0) {
       s.noalias() += H.middleCols(span.first, span.width) * pht.middleRows(span.first, span.width);
     }
@@ -202,14 +205,16 @@ UpdateResult iekfUpdate(const FilterState& prior,
       result.status = UpdateStatus::kNumericFailure;
       return result;
     }
-    const VecX nu =
-        span.width > 0
-            ? VecX(r - H.middleCols(span.first, span.width) * e_i.segment(span.first, span.width))
-            : r;
-    result.mahalanobis2 = nu.dot(s_llt.solve(nu));
-    const VecX e_next = -pht * s_llt.solve(nu);
+    if (span.width > 0) {
+      nu = r - H.middleCols(span.first, span.width) * e_i.segment(span.first, span.width);
+    } else {
+      nu = r;
+    }
+    s_inv_nu = s_llt.solve(nu);
+    result.mahalanobis2 = nu.dot(s_inv_nu);
+    e_next.noalias() = -pht * s_inv_nu;
     const double step = (e_next - e_i).norm();
-    e_i = e_next;
+    e_i.swap(e_next);
     relinearise();
     if (step < options.stop_norm) {
       converged = true;
