@@ -157,7 +157,8 @@ ImageUpdateCounts updateImage(FilterState& x, std::vector<FeatureTrack>& tracks,
       opt.defer_covariance = true;
       std::optional<FilterState> best;
       UpdateResult best_res;
-      std::optional<Vec2> best_px;
+      Vec2 best_px = Vec2::Zero();  // (not an optional: GCC 12 warns it maybe-uninitialized)
+      bool have_best_px = false;
       for (const VecX& seed : seeds) {
         opt.initial_delta = seed;
         FilterState candidate;
@@ -167,13 +168,14 @@ ImageUpdateCounts updateImage(FilterState& x, std::vector<FeatureTrack>& tracks,
           continue;
         }
         const std::optional<Vec2> upx = camera.projectBearing(candidate.features[slot].bearing);
-        if (best_px && upx && (*upx - *best_px).norm() > 1.0) {
+        if (have_best_px && upx && (*upx - best_px).norm() > 1.0) {
           ambiguous = true;  // final: the feature fails whatever the remaining seeds give
           break;
         }
         if (!best || res.mahalanobis2 < d2) {
           d2 = res.mahalanobis2;
-          best_px = upx;
+          have_best_px = upx.has_value();
+          if (upx) best_px = *upx;
           best = std::move(candidate);
           best_res = std::move(res);
         }
