@@ -103,6 +103,18 @@ std::string imuYaml(const ImuCalibration& imu) {
   return o.str();
 }
 
+namespace {
+/// "# comment" and `key:` with the map `write` emits (YAML::Emitter writes doubles exactly).
+template <class Write>
+void appendSection(std::ostringstream& o, const char* key, const char* comment, Write&& write) {
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  write(e);
+  e << YAML::EndMap << YAML::EndMap;
+  o << "# " << comment << "\n" << e.c_str() << "\n";
+}
+}  // namespace
+
 std::string infoYaml(const DatasetInfo& info) {
   std::ostringstream o;
   o << "# Recorded by radvio record.\n"
@@ -111,18 +123,16 @@ std::string infoYaml(const DatasetInfo& info) {
     << "drift_variant: " << info.drift_variant << "\n";
   if (info.length_m) o << "length_m: " << exact(*info.length_m) << "\n";
   if (info.duration_s) o << "duration_s: " << exact(*info.duration_s) << "\n";
-  const Eigen::Vector3d& e = info.estimator.radar_rotation_prior_error_deg;
-  o << "# the estimators' radar rotation prior: the mount in radar0/radar.yaml rotated by this\n"
-    << "# rotation vector (radar frame, degrees), as in the recorded scenario's live run\n"
-    << "estimator: {radar_rotation_prior_error_deg: [" << exact(e.x()) << ", " << exact(e.y())
-    << ", " << exact(e.z()) << "]}\n";
+  // the scenario's sections, written by the scenario file's own writers
+  appendSection(o, "estimator",
+                "the estimators' radar rotation prior: the mount in radar0/radar.yaml rotated by "
+                "radar_rotation_prior_error_deg (radar frame, degrees), as in the live run",
+                [&](YAML::Emitter& e) { writeEstimatorSettings(e, info.estimator); });
   if (info.faults.any()) {
-    YAML::Emitter faults;
-    faults << YAML::BeginMap << YAML::Key << "faults" << YAML::Value << YAML::BeginMap;
-    writeFaultSettings(faults, info.faults);
-    faults << YAML::EndMap << YAML::EndMap;
-    o << "# the recorded scenario's faults, applied to this undamaged stream by radvio replay\n"
-      << faults.c_str() << "\n";
+    appendSection(o, "faults",
+                  "the recorded scenario's faults, applied to this undamaged stream by radvio "
+                  "replay",
+                  [&](YAML::Emitter& e) { writeFaultSettings(e, info.faults); });
   }
   return o.str();
 }

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "png_format.h"
+
 namespace rvio::sim::dataset {
 
 std::string exact(double x) {
@@ -90,17 +92,12 @@ void pngSize(const std::string& path, const std::string& where, int& width, int&
   if (!in) throw DatasetError(where + ": image " + path + " is missing or unreadable");
   unsigned char h[26] = {};
   in.read(reinterpret_cast<char*>(h), sizeof h);
-  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (in.gcount() != sizeof h || std::memcmp(h, kSignature, 8) != 0 ||
+  if (in.gcount() != sizeof h || std::memcmp(h, kPngSignature, 8) != 0 ||
       std::memcmp(h + 12, "IHDR", 4) != 0) {
     throw DatasetError(where + ": image " + path + " is not a PNG file");
   }
-  const auto be32 = [&h](int at) {
-    return static_cast<int>((uint32_t{h[at]} << 24) | (uint32_t{h[at + 1]} << 16) |
-                            (uint32_t{h[at + 2]} << 8) | uint32_t{h[at + 3]});
-  };
-  width = be32(16);
-  height = be32(20);
+  width = static_cast<int>(readBe32(h + 16));
+  height = static_cast<int>(readBe32(h + 20));
   if (h[24] != 8 || h[25] != 0) {
     throw DatasetError(where + ": image " + path + " must be 8-bit grayscale (bit depth " +
                        std::to_string(h[24]) + ", colour type " + std::to_string(h[25]) + ")");

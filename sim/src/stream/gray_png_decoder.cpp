@@ -13,14 +13,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
+#include "png_format.h"
+
 namespace rvio::sim::dataset {
 namespace {
 
-constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-
-uint32_t be32(const uint8_t* p) {
-  return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | uint32_t{p[3]};
-}
 
 uint8_t paeth(int a, int b, int c) {
   const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
@@ -117,7 +114,7 @@ cv::Mat GrayPngDecoder::read(const std::string& path, std::string& why) {
 }
 
 cv::Mat GrayPngDecoder::decode(const uint8_t* png, size_t size, std::string& why) {
-  if (size < 8 || std::memcmp(png, kSignature, 8) != 0) {
+  if (size < 8 || std::memcmp(png, kPngSignature, 8) != 0) {
     why = "is not a PNG file";
     return {};
   }
@@ -129,14 +126,14 @@ cv::Mat GrayPngDecoder::decode(const uint8_t* png, size_t size, std::string& why
       why = "cannot be decoded: truncated (chunk header at byte " + std::to_string(at) + ")";
       return {};
     }
-    const uint32_t length = be32(png + at);
+    const uint32_t length = readBe32(png + at);
     const uint8_t* type = png + at + 4;
     const uint8_t* data = png + at + 8;
     if (length > size - at - 12) {
       why = "cannot be decoded: truncated (chunk at byte " + std::to_string(at) + ")";
       return {};
     }
-    if (libdeflate_crc32(0, type, length + 4) != be32(data + length)) {
+    if (libdeflate_crc32(0, type, length + 4) != readBe32(data + length)) {
       why = "cannot be decoded: corrupt chunk (CRC mismatch at byte " + std::to_string(at) + ")";
       return {};
     }
@@ -153,8 +150,8 @@ cv::Mat GrayPngDecoder::decode(const uint8_t* png, size_t size, std::string& why
         if (image.empty()) why = "cannot be decoded";
         return image;
       }
-      width = static_cast<int>(be32(data));
-      height = static_cast<int>(be32(data + 4));
+      width = static_cast<int>(readBe32(data));
+      height = static_cast<int>(readBe32(data + 4));
       if (width <= 0 || height <= 0 || width > (1 << 15) || height > (1 << 15)) {
         why = "has an unsupported size " + std::to_string(width) + "x" + std::to_string(height);
         return {};

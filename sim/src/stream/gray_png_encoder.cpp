@@ -6,25 +6,19 @@
 #include <new>
 #include <stdexcept>
 
+#include "png_format.h"
+
 namespace rvio::sim::dataset {
 namespace {
 
-constexpr uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 constexpr uint8_t kFilterNone = 0, kFilterSub = 1;
-
-void putBe32(uint8_t* p, uint32_t v) {
-  p[0] = static_cast<uint8_t>(v >> 24);
-  p[1] = static_cast<uint8_t>(v >> 16);
-  p[2] = static_cast<uint8_t>(v >> 8);
-  p[3] = static_cast<uint8_t>(v);
-}
 
 /// Appends a chunk's length and type, leaving `length` data bytes to fill at the returned
 /// offset; closeChunk then appends the CRC over type and data (PNG spec §5.3).
 size_t openChunk(std::vector<uint8_t>& png, const char* type, size_t length) {
   const size_t at = png.size();
   png.resize(at + 8 + length);
-  putBe32(png.data() + at, static_cast<uint32_t>(length));
+  writeBe32(png.data() + at, static_cast<uint32_t>(length));
   std::memcpy(png.data() + at + 4, type, 4);
   return at + 8;
 }
@@ -32,7 +26,7 @@ size_t openChunk(std::vector<uint8_t>& png, const char* type, size_t length) {
 void closeChunk(std::vector<uint8_t>& png, size_t data_at) {
   const size_t type_at = data_at - 4, end = png.size();
   png.resize(end + 4);
-  putBe32(png.data() + end, libdeflate_crc32(0, png.data() + type_at, end - type_at));
+  writeBe32(png.data() + end, libdeflate_crc32(0, png.data() + type_at, end - type_at));
 }
 
 }  // namespace
@@ -66,10 +60,10 @@ const std::vector<uint8_t>& GrayPngEncoder::encode(const cv::Mat& gray) {
       for (size_t x = 1; x < width; ++x) out[1 + x] = static_cast<uint8_t>(in[x] - in[x - 1]);
     }
   }
-  png_.assign(kSignature, kSignature + 8);
+  png_.assign(kPngSignature, kPngSignature + 8);
   const size_t ihdr = openChunk(png_, "IHDR", 13);
-  putBe32(png_.data() + ihdr, static_cast<uint32_t>(gray.cols));
-  putBe32(png_.data() + ihdr + 4, static_cast<uint32_t>(gray.rows));
+  writeBe32(png_.data() + ihdr, static_cast<uint32_t>(gray.cols));
+  writeBe32(png_.data() + ihdr + 4, static_cast<uint32_t>(gray.rows));
   // bit depth 8, colour type 0 (gray), deflate, adaptive-filter method 0, no interlace
   const uint8_t rest[5] = {8, 0, 0, 0, 0};
   std::memcpy(png_.data() + ihdr + 8, rest, 5);
@@ -81,7 +75,7 @@ const std::vector<uint8_t>& GrayPngEncoder::encode(const cv::Mat& gray) {
       libdeflate_zlib_compress(deflater_, raw_.data(), raw_.size(), png_.data() + idat, bound);
   if (n == 0) throw std::runtime_error("PNG: deflate output exceeded its bound");  // cannot happen
   png_.resize(idat + n);
-  putBe32(png_.data() + idat - 8, static_cast<uint32_t>(n));
+  writeBe32(png_.data() + idat - 8, static_cast<uint32_t>(n));
   closeChunk(png_, idat);
   closeChunk(png_, openChunk(png_, "IEND", 0));
   return png_;
