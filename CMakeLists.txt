@@ -1,11 +1,11 @@
 cmake_minimum_required(VERSION 3.25)
 project(radvio VERSION 0.1.0 LANGUAGES C CXX)
 
-# A library per folder, one dependency direction:
-#   estimator  <-  sensors  <-  scenes  <-  sim  <-  tools
-#   (eval: metrics, depends on nothing of ours but estimator's time/pose types)
-# The estimator links neither MuJoCo nor OSMesa nor sim/sensors; test/unit/architecture_check.cmake
-# fails if a file under estimator/ includes their headers.
+# A library per purpose, one dependency direction (docs/architecture.md):
+#   base (core, config, process)  <-  estimator, eval, scenes, sensors
+#   <-  sim: stream <- pipeline;  world <- render;  harness (all of sim)  <-  tools
+# `cmake --build --preset release --target architecture` (and the ctest architecture.check) fails
+# on any include or link against that direction.
 
 option(RVIO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RVIO_BUILD_TOOLS "Build the radvio program" ON)
@@ -30,6 +30,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # fast PNG inflate on replay
 find_package(Threads REQUIRED)
 
+add_subdirectory(base)
 add_subdirectory(estimator)
 add_subdirectory(eval)
 add_subdirectory(sensors)

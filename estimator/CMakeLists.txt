@@ -1,5 +1,3 @@
-# The estimator: Eigen, OpenCV (imgproc/features2d) and yaml-cpp for its configuration.
-# It must never link MuJoCo, OSMesa, sim, scenes or sensors.
-rvio_library(estimator
-  PUBLIC_DEPS Eigen3::Eigen opencv_core opencv_imgproc opencv_features2d yaml-cpp)
-target_include_directories(estimator PUBLIC ${OpenCV_INCLUDE_DIRS})
+# The estimator: Eigen, OpenCV (imgproc/features2d), the shared vocabulary and YAML configuration.
+# It never links MuJoCo, OSMesa, ROS or any simulator library (test/architecture enforces it).
+rvio_library(estimator PUBLIC_DEPS core config opencv_imgproc opencv_features2d)

@@ -1,3 +1,3 @@
 # Scene generators: MJCF fragments (assets + static world geoms + lights) built from a seed.
-# Plain text generation; no MuJoCo dependency (sim/ compiles the result).
-rvio_library(scenes PUBLIC_DEPS estimator)
+# Plain text generation; no MuJoCo dependency (sim/world compiles the result).
+rvio_library(scenes PUBLIC_DEPS core)

@@ -1,3 +1,3 @@
 # Sensor models: world truth -> messages. Depends on small world-query interfaces declared here
-# (ray casting, rendering), implemented by sim/; never on MuJoCo itself.
-rvio_library(sensors PUBLIC_DEPS estimator)
+# (ray casting), implemented by sim/world; never on MuJoCo itself.
+rvio_library(sensors PUBLIC_DEPS core config)

@@ -1,20 +1,25 @@
 # Tests: one GoogleTest executable per *_test.cpp. The folder gives the ctest label:
-#   unit/      fast, no rendering of whole flights  (CI)
-#   scenario/  short cut-down scenario runs          (CI)
-#   slow/      full-length scenarios                 (on demand: ctest --preset all)
+#   unit/<library>/  fast, no rendering of whole flights; each program links only <library>
+#                    (and what it depends on), so an estimator test cannot reach MuJoCo  (CI)
+#   unit/tools/      the radvio program's commands end to end on small inputs            (CI)
+#   scenario/        short cut-down scenario runs                                        (CI)
+#   slow/            full-length scenarios                    (on demand: ctest --preset all)
 include(GoogleTest)
 
 # Each label also gets a target building just its tests: `cmake --build ... --target unit_tests`
 # (the sanitizer build of CI builds only what the unit label runs).
+foreach(label unit scenario slow)
+  add_custom_target(${label}_tests)
+endforeach()
+
+# rvio_add_tests(FOLDER LABEL LIBS...): a test program per FOLDER/*_test.cpp linking LIBS.
 function(rvio_add_tests folder label)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
-  add_custom_target(${label}_tests)
   foreach(src ${test_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     add_dependencies(${label}_tests ${name})
-    target_link_libraries(${name} PRIVATE sim sensors scenes eval estimator GTest::gtest_main
-                                          GTest::gmock)
+    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     rvio_target_defaults(${name})
     target_compile_definitions(${name} PRIVATE
@@ -24,6 +29,7 @@ function(rvio_add_tests folder label)
     if(TARGET radvio)
       add_dependencies(${name} radvio)
     endif()
+    set_property(GLOBAL APPEND PROPERTY RVIO_TEST_PROGRAMS ${name})
     gtest_discover_tests(${name}
       PROPERTIES LABELS ${label}
       DISCOVERY_TIMEOUT 60
@@ -32,13 +38,17 @@ function(rvio_add_tests folder label)
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
-rvio_add_tests(unit unit)
-rvio_add_tests(scenario scenario)
-rvio_add_tests(slow slow)
+rvio_add_tests(unit/base unit config process)
+rvio_add_tests(unit/estimator unit estimator)
+rvio_add_tests(unit/eval unit eval)
+rvio_add_tests(unit/sensors unit sensors)
+rvio_add_tests(unit/world unit world)
+rvio_add_tests(unit/render unit render)
+rvio_add_tests(unit/stream unit stream)
+rvio_add_tests(unit/pipeline unit pipeline)
+rvio_add_tests(unit/harness unit harness)
+rvio_add_tests(unit/tools unit process eval stream estimator)
+rvio_add_tests(scenario scenario process eval harness)
+rvio_add_tests(slow slow process eval)
 
-# The estimator stays independent of the simulator: no include of MuJoCo, OSMesa, sim, sensors,
-# scenes or eval headers anywhere under estimator/, and no such link in its CMakeLists.
-add_test(NAME architecture.estimator_is_simulator_free
-  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/unit/architecture_check.cmake)
-set_tests_properties(architecture.estimator_is_simulator_free PROPERTIES LABELS unit)
+add_subdirectory(architecture)

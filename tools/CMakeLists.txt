@@ -1,16 +1,34 @@
-# One program, `radvio`, with subcommands: each in its own cmd_<name>.cpp, registered statically.
-file(GLOB radvio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/radvio/*.cpp)
+# The `radvio` program. Its commands live one per file, cmd_<name>.cpp, and register themselves.
+#   radvio      replay, eval, table, plot, version: datasets and run folders, no simulator (links
+#               neither MuJoCo nor OSMesa, so it runs on a robot's computer or a cluster node)
+#   radvio-sim  run, record, sim, suite, sweep: the simulator's commands; `radvio run ...` hands
+#               its arguments to the radvio-sim beside it, so users type one program name
+add_library(radvio_cli STATIC radvio/main.cpp radvio/args.cpp radvio/run_common.cpp)
+target_include_directories(radvio_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/radvio)
+target_link_libraries(radvio_cli PUBLIC pipeline stream eval process)
+rvio_target_defaults(radvio_cli)
+target_compile_definitions(radvio_cli PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+file(GLOB radvio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/radvio/cmd_*.cpp)
 add_executable(radvio ${radvio_sources})
-target_link_libraries(radvio PRIVATE sim sensors scenes eval estimator)
+target_link_libraries(radvio PRIVATE radvio_cli)
 rvio_target_defaults(radvio)
 target_compile_definitions(radvio PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+file(GLOB radvio_sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/radvio/sim/cmd_*.cpp)
+add_executable(radvio-sim ${radvio_sim_sources})
+target_link_libraries(radvio-sim PRIVATE radvio_cli harness)
+rvio_target_defaults(radvio-sim)
+target_compile_definitions(radvio-sim PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                              RVIO_SIMULATOR_PROGRAM=1)
+add_dependencies(radvio radvio-sim)
 
 if(RVIO_BUILD_BENCHMARKS)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   foreach(src ${bench_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE sim sensors scenes eval estimator)
+    target_link_libraries(${name} PRIVATE harness)
     rvio_target_defaults(${name})
     target_compile_definitions(${name} PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()

@@ -11,16 +11,16 @@ std::string systemPython() {
 
 bool pythonHasModule(const std::string& python, const std::string& module) {
   try {
-    return runProcess({python, "-c", "import " + module}).exit_code == 0;
+    return process::runProcess({python, "-c", "import " + module}).exit_code == 0;
   } catch (const std::exception&) {
     return false;
   }
 }
 
-ProcessResult runPlotScript(const std::string& script,
+process::ProcessResult runPlotScript(const std::string& script,
                             const std::string& run_dir,
                             const std::string& python) {
-  return runProcess({python, script, run_dir});
+  return process::runProcess({python, script, run_dir});
 }
 
 }  // namespace rvio::eval

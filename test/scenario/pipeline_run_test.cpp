@@ -9,10 +9,10 @@
 #include <stdexcept>
 
 #include "rvio/eval/json.h"
-#include "rvio/eval/process.h"
+#include "rvio/process/process.h"
 #include "rvio/eval/run_metrics.h"
 #include "rvio/eval/trajectory.h"
-#include "rvio/sim/dataset.h"
+#include "rvio/sim/stream/dataset.h"
 #include "support/files.h"
 #include "support/metrics_json_keys.h"
 #include "support/radvio_process.h"

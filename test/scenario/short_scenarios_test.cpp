@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "rvio/eval/run_metrics.h"
-#include "rvio/sim/expected_outcome.h"
+#include "rvio/sim/harness/expected_outcome.h"
 #include "support/radvio_process.h"
 
 namespace {

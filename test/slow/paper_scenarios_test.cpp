@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "rvio/eval/process.h"
+#include "rvio/process/process.h"
 
 namespace {
 
@@ -15,7 +15,7 @@ TEST_P(PaperScenario, MeetsItsExpectedOutcome) {
   const std::string file = std::string(RVIO_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml";
   const std::string out = std::string(RVIO_TEST_TMP_DIR) + "/paper_scenarios";
   std::filesystem::create_directories(out);
-  const rvio::eval::ProcessResult r = rvio::eval::runProcess(
+  const rvio::process::ProcessResult r = rvio::process::runProcess(
       {RVIO_RADVIO_EXE, "run", file, "--out", out, "--check", "--no-figures"});
   EXPECT_EQ(r.exit_code, 0) << r.output;  // 3: an expectation not met (listed in the output)
 }

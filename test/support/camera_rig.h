@@ -10,9 +10,9 @@
 #include <string>
 
 #include "rvio/scenes/scene.h"
-#include "rvio/sim/mujoco_runtime.h"
-#include "rvio/sim/scene_lighting.h"
-#include "rvio/sim/world.h"
+#include "rvio/sim/world/mujoco_runtime.h"
+#include "rvio/sim/world/scene_lighting.h"
+#include "rvio/sim/world/world.h"
 
 namespace rvio::test {
 

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "rvio/sim/dataset.h"
+#include "rvio/sim/stream/dataset.h"
 
 namespace rvio::sim::test_support {
 

@@ -51,7 +51,7 @@ inline void printRotationError(const std::vector<ExtrinsicErrorRow>& rows, doubl
 }
 
 struct PriorRun {
-  eval::ProcessResult process;
+  rvio::process::ProcessResult process;
   std::vector<ExtrinsicErrorRow> rows;  ///< of radvio, printed every `print_step_s`
 };
 

@@ -4,15 +4,15 @@
 #include <string>
 #include <vector>
 
-#include "rvio/eval/process.h"
+#include "rvio/process/process.h"
 
 namespace rvio::test_support {
 
 /// `radvio args...`: exit code and interleaved stdout/stderr.
-inline eval::ProcessResult radvio(const std::vector<std::string>& args) {
+inline rvio::process::ProcessResult radvio(const std::vector<std::string>& args) {
   std::vector<std::string> argv = {RVIO_RADVIO_EXE};
   argv.insert(argv.end(), args.begin(), args.end());
-  return eval::runProcess(argv);
+  return rvio::process::runProcess(argv);
 }
 
 }  // namespace rvio::test_support

@@ -1,16 +1,16 @@
 // A synthetic radar-inertial world for the radar fusion tests (no simulator): an analytic,
 // smoothly starting 3-D trajectory with rolling, pitching and yawing, IMU samples from its exact
 // derivatives and radar scans of static random points with Doppler from the radar's full
-// rigid-body velocity at mid-chirp. Seeded; noise through rvio::sensors::RandomStream.
+// rigid-body velocity at mid-chirp. Seeded; noise through rvio::RandomStream.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <vector>
 
-#include "rvio/messages.h"
-#include "rvio/sensors/random.h"
-#include "rvio/time.h"
+#include "rvio/core/messages.h"
+#include "rvio/core/random.h"
+#include "rvio/core/time.h"
 
 namespace rvio::test {
 
@@ -34,7 +34,7 @@ struct SyntheticRadarInertial {
   int max_points = 30;
   double outlier_share = 0.0;  ///< share of points with a random radial speed
   std::vector<Eigen::Vector3d> landmarks_I;
-  sensors::RandomStream rng;
+  rvio::RandomStream rng;
 
   explicit SyntheticRadarInertial(uint64_t seed) : rng(seed, "synthetic_radar_inertial") {
     radar.q_BS = Eigen::Quaterniond(Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) *

@@ -9,9 +9,9 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 
-#include "rvio/conventions.h"
+#include "rvio/core/conventions.h"
 #include "rvio/estimator/math/so3.h"
-#include "rvio/messages.h"
+#include "rvio/core/messages.h"
 
 namespace rvio::test {
 

@@ -10,7 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "rvio/conventions.h"
+#include "rvio/core/conventions.h"
 #include "rvio/estimator/estimator.h"
 
 using namespace rvio::estimator;

@@ -19,13 +19,13 @@
 #include <vector>
 
 #include "rvio/scenes/scene.h"
-#include "rvio/sensors/radar_model.h"
-#include "rvio/sim/camera_sensor.h"
-#include "rvio/sim/mujoco_ray_caster.h"
-#include "rvio/sim/radar_sensor.h"
-#include "rvio/sim/simulation.h"
-#include "rvio/sim/mujoco_runtime.h"
-#include "rvio/sim/world.h"
+#include "rvio/sensors/radar/radar_model.h"
+#include "rvio/sim/render/camera_sensor.h"
+#include "rvio/sim/world/mujoco_ray_caster.h"
+#include "rvio/sim/world/radar_sensor.h"
+#include "rvio/sim/world/simulation.h"
+#include "rvio/sim/world/mujoco_runtime.h"
+#include "rvio/sim/world/world.h"
 
 using namespace rvio;
 

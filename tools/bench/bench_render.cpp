@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "rvio/scenes/scene.h"
-#include "rvio/sensors/camera_settings.h"
-#include "rvio/sim/camera_imager.h"
-#include "rvio/sim/world.h"
+#include "rvio/sensors/camera/camera_settings.h"
+#include "rvio/sim/render/camera_imager.h"
+#include "rvio/sim/world/world.h"
 
 namespace {
 

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "rvio/sim/dataset.h"
-#include "rvio/sim/live_run.h"
-#include "rvio/sim/run_pipeline.h"
+#include "rvio/sim/stream/dataset.h"
+#include "rvio/sim/harness/live_run.h"
+#include "rvio/sim/pipeline/run_pipeline.h"
 
 namespace {
 

@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "rvio/sim/imu_sensor.h"
-#include "rvio/sim/scenario.h"
+#include "rvio/sim/world/imu_sensor.h"
+#include "rvio/sim/harness/scenario.h"
 
 int main(int argc, char** argv) {
   using namespace rvio;

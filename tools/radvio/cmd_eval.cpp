@@ -122,8 +122,7 @@ int runEval(const std::vector<std::string>& args) {
   return 0;
 }
 
-const CommandRegistration reg{
-    "eval", "score an estimate against ground truth (TUM files)", &runEval};
+const CommandRegistration reg{"eval", &runEval};
 
 }  // namespace
 }  // namespace rvio::tools

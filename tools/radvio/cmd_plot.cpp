@@ -23,13 +23,13 @@ int runPlot(const std::vector<std::string>& args) {
     std::cerr << "radvio plot: " << e.what() << "\n\n" << p.help();
     return 2;
   }
-  const eval::ProcessResult r =
+  const rvio::process::ProcessResult r =
       eval::runPlotScript(p.get("script"), p.positionals()[0], p.get("python"));
   std::cout << r.output;
   return r.exit_code == 0 ? 0 : 1;
 }
 
-const CommandRegistration reg{"plot", "figures of a run (PNG, matplotlib)", &runPlot};
+const CommandRegistration reg{"plot", &runPlot};
 
 }  // namespace
 }  // namespace rvio::tools

@@ -8,7 +8,7 @@
 #include "command.h"
 #include "run_common.h"
 #include "rvio/config/yaml_config.h"
-#include "rvio/sim/dataset.h"
+#include "rvio/sim/stream/dataset.h"
 
 namespace rvio::tools {
 namespace {
@@ -103,7 +103,7 @@ int runReplay(const std::vector<std::string>& args) {
   }
 }
 
-const CommandRegistration reg{"replay", "run the estimator on a dataset folder", &runReplay};
+const CommandRegistration reg{"replay", &runReplay};
 
 }  // namespace
 }  // namespace rvio::tools

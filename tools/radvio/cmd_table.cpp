@@ -32,8 +32,7 @@ int runTable(const std::vector<std::string>& args) {
   return 0;
 }
 
-const CommandRegistration reg{
-    "table", "results table (results.md, results.csv) from runs", &runTable};
+const CommandRegistration reg{"table", &runTable};
 
 }  // namespace
 }  // namespace rvio::tools

@@ -1,9 +1,11 @@
 // Subcommands of the `radvio` program. Each lives in its own cmd_<name>.cpp and registers itself:
 //
-//   static const rvio::tools::CommandRegistration reg{"sim", "fly a scenario headless", &runSim};
+//   static const rvio::tools::CommandRegistration reg{"sim", &runSim};
 //
-// A command gets its arguments after the subcommand name and returns the process exit code.
-// Usage errors print the command's help and return 2; input errors print a message and return 1.
+// Its summary and the program that holds it (radvio, or radvio-sim for the commands that need the
+// simulator) are in the one command table, main.cpp. A command gets its arguments after the
+// subcommand name and returns the process exit code. Usage errors print the command's help and
+// return 2; input errors print a message and return 1.
 #pragma once
 
 #include <string>
@@ -13,17 +15,9 @@ namespace rvio::tools {
 
 using CommandFn = int (*)(const std::vector<std::string>& args);
 
-struct Command {
-  std::string name;
-  std::string summary;
-  CommandFn run;
-};
-
-/// Registers a command at static-initialisation time.
+/// Registers a command at static-initialisation time (its name must be in the command table).
 struct CommandRegistration {
-  CommandRegistration(std::string name, std::string summary, CommandFn run);
+  CommandRegistration(std::string name, CommandFn run);
 };
-
-const std::vector<Command>& commands();
 
 }  // namespace rvio::tools

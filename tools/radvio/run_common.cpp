@@ -116,7 +116,7 @@ eval::RunMetrics finishRun(const std::string& run_dir, const eval::RunOutput& ru
     }
   }
   if (figures) {
-    const eval::ProcessResult r =
+    const rvio::process::ProcessResult r =
         eval::runPlotScript(std::string(RVIO_SOURCE_DIR) + "/tools/plot_run.py", run_dir);
     if (r.exit_code != 0) std::cerr << "figures: " << r.output;
   }

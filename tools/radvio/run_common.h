@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "args.h"
-#include "rvio/sim/faults.h"
-#include "rvio/sim/run_pipeline.h"
+#include "rvio/sim/stream/faults.h"
+#include "rvio/sim/pipeline/run_pipeline.h"
 
 namespace rvio::tools {
 

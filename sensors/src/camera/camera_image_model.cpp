@@ -1,4 +1,4 @@
-#include "rvio/sensors/camera_image_model.h"
+#include "rvio/sensors/camera/camera_image_model.h"
 
 #include <algorithm>
 #include <cmath>

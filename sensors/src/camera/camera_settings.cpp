@@ -1,4 +1,4 @@
-#include "rvio/sensors/camera_settings.h"
+#include "rvio/sensors/camera/camera_settings.h"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
-#include "rvio/sim/camera_imager.h"
+#include "rvio/sim/render/camera_imager.h"
 
-#include "rvio/sensors/camera_image_model.h"
+#include "rvio/sensors/camera/camera_image_model.h"
 
 namespace rvio::sim {
 

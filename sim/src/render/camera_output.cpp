@@ -1,4 +1,4 @@
-#include "rvio/sim/camera_output.h"
+#include "rvio/sim/render/camera_output.h"
 
 #include <algorithm>
 #include <filesystem>

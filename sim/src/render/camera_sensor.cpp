@@ -1,4 +1,4 @@
-#include "rvio/sim/camera_sensor.h"
+#include "rvio/sim/render/camera_sensor.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "rvio/sim/offscreen_renderer.h"
+#include "rvio/sim/render/offscreen_renderer.h"
 
 #include <GL/osmesa.h>
 #include <mujoco/mujoco.h>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "rvio/sim/mujoco_runtime.h"
+#include "rvio/sim/world/mujoco_runtime.h"
 
 namespace rvio::sim {
 

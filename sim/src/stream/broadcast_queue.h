@@ -18,7 +18,7 @@
 #include <variant>
 #include <vector>
 
-#include "rvio/messages.h"
+#include "rvio/core/messages.h"
 
 namespace rvio::sim {
 

@@ -5,7 +5,7 @@
 
 #include "dataset_csv.h"
 #include "rvio/config/yaml_config.h"
-#include "rvio/sensors/radar_io.h"
+#include "rvio/sensors/radar/radar_io.h"
 
 namespace rvio::sim::dataset {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "rvio/sim/dataset.h"
+#include "rvio/sim/stream/dataset.h"
 
 namespace rvio::sim::dataset {
 

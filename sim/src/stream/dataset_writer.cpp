@@ -4,7 +4,7 @@
 
 #include "dataset_csv.h"
 #include "gray_png_encoder.h"
-#include "rvio/sensors/radar_io.h"
+#include "rvio/sensors/radar/radar_io.h"
 
 namespace rvio::sim {
 

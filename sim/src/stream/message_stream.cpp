@@ -1,4 +1,4 @@
-#include "rvio/sim/message_stream.h"
+#include "rvio/sim/stream/message_stream.h"
 
 #include <time.h>
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "rvio/eval/process.h"
+#include "rvio/process/process.h"
 
 namespace rvio::eval {
 
@@ -16,7 +16,7 @@ bool pythonHasModule(const std::string& python, const std::string& module);
 
 /// Runs `python script run_dir`; the script's exit code and output (it exits 0 and says what it
 /// skipped when files are missing). Throws if the interpreter cannot be started.
-ProcessResult runPlotScript(const std::string& script,
+process::ProcessResult runPlotScript(const std::string& script,
                             const std::string& run_dir,
                             const std::string& python = systemPython());
 

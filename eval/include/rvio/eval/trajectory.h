@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "rvio/time.h"
+#include "rvio/core/time.h"
 
 namespace rvio::eval {
 

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "rvio/estimator/math/bearing.h"
-#include "rvio/messages.h"
+#include "rvio/core/messages.h"
 
 namespace rvio::estimator {
 

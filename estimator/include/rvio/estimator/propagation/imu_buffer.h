@@ -4,7 +4,7 @@
 #include <deque>
 #include <optional>
 
-#include "rvio/messages.h"
+#include "rvio/core/messages.h"
 
 namespace rvio::estimator {
 

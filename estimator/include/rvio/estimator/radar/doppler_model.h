@@ -24,7 +24,7 @@
 #include <optional>
 #include <vector>
 
-#include "rvio/messages.h"
+#include "rvio/core/messages.h"
 
 namespace rvio::estimator::radar {
 

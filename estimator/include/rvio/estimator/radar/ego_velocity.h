@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "rvio/estimator/radar/doppler_model.h"
-#include "rvio/messages.h"
+#include "rvio/core/messages.h"
 
 namespace rvio::estimator::radar {
 

@@ -30,7 +30,7 @@
 #include <deque>
 
 #include "rvio/estimator/radar/doppler_model.h"
-#include "rvio/messages.h"
+#include "rvio/core/messages.h"
 
 namespace rvio::estimator::radar {
 

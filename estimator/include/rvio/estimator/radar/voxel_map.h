@@ -25,7 +25,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "rvio/messages.h"
+#include "rvio/core/messages.h"
 
 namespace rvio::estimator::radar {
 

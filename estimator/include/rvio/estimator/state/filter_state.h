@@ -6,8 +6,8 @@
 
 #include "rvio/estimator/math/bearing.h"
 #include "rvio/estimator/state/state_layout.h"
-#include "rvio/messages.h"
-#include "rvio/time.h"
+#include "rvio/core/messages.h"
+#include "rvio/core/time.h"
 
 namespace rvio::estimator {
 

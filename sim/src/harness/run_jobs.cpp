@@ -1,0 +1,155 @@
+#include "rvio/sim/harness/run_jobs.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+extern char** environ;
+
+namespace rvio::sim {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+void start(RunJob& job, const std::string& exe, const std::vector<std::string>& run_args) {
+  std::vector<std::string> argv = {exe, "run", job.scenario_file, "--progress", job.progress_file};
+  argv.insert(argv.end(), run_args.begin(), run_args.end());
+  std::vector<char*> cargv;
+  for (std::string& a : argv) cargv.push_back(a.data());
+  cargv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, job.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  const int rc = posix_spawn(&job.pid, cargv[0], &actions, nullptr, cargv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  job.started = true;
+  if (rc != 0) {
+    job.done = true;
+    job.exit_code = 127;
+    std::ofstream(job.log_file) << "cannot start " << argv[0] << ": " << std::strerror(rc) << "\n";
+  }
+}
+
+void readProgress(RunJob& job) {
+  std::ifstream in(job.progress_file);
+  double a, b, c;
+  if (in >> a >> b >> c) {
+    job.sim_s = a;
+    job.total_s = b;
+    job.wall_s = c;
+  }
+}
+
+std::string statusLine(const std::vector<RunJob>& jobs, double elapsed_s) {
+  size_t done = 0;
+  double sim_left = 0, rate = 0;
+  std::string running;
+  for (const RunJob& j : jobs) {
+    if (j.done) {
+      ++done;
+      continue;
+    }
+    sim_left += j.total_s > 0 ? j.total_s - j.sim_s : 60.0;
+    if (!j.started) continue;
+    char buf[128];
+    const double rtf = j.wall_s > 0 ? j.sim_s / j.wall_s : 0;
+    const double eta = rtf > 0 ? (j.total_s - j.sim_s) / rtf : 0;
+    if (rtf > 0) rate += rtf;
+    std::snprintf(buf, sizeof buf, "  %s %.0f/%.0f s (%.2fx, ETA %.0f s)", j.name.c_str(), j.sim_s,
+                  j.total_s, rtf, eta);
+    running += buf;
+  }
+  char head[96];
+  std::snprintf(head, sizeof head, "[%zu/%zu done, %.0f s, ETA %s]", done, jobs.size(), elapsed_s,
+                rate > 0 ? (std::to_string(static_cast<int>(sim_left / rate)) + " s").c_str()
+                         : "?");
+  return head + running;
+}
+
+}  // namespace
+
+std::string selfExecutable() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("radvio") : p.string();
+}
+
+std::string scenarioNameOf(const std::string& file) {
+  try {
+    const YAML::Node n = YAML::LoadFile(file)["name"];
+    if (n && n.IsScalar()) return n.Scalar();
+  } catch (const YAML::Exception&) {
+    // radvio run reports the problem in its log
+  }
+  return fs::path(file).stem().string();
+}
+
+RunJob makeRunJob(const std::string& scenario_file, const std::string& log_dir) {
+  fs::create_directories(log_dir);
+  RunJob j;
+  j.scenario_file = scenario_file;
+  j.name = scenarioNameOf(scenario_file);
+  j.progress_file = (fs::path(log_dir) / (j.name + ".progress")).string();
+  j.log_file = (fs::path(log_dir) / (j.name + ".log")).string();
+  fs::remove(j.progress_file);
+  return j;
+}
+
+double runJobs(std::vector<RunJob>& jobs, const std::string& exe,
+               const std::vector<std::string>& run_args, int jobs_at_once, std::FILE* out) {
+  const bool tty = isatty(fileno(out));
+  const auto t0 = Clock::now();
+  auto last_print = t0 - std::chrono::hours(1);
+  while (true) {
+    int running = 0;
+    for (RunJob& j : jobs) running += j.started && !j.done;
+    for (RunJob& j : jobs) {
+      if (running >= jobs_at_once) break;
+      if (!j.started) {
+        start(j, exe, run_args);
+        ++running;
+      }
+    }
+    for (RunJob& j : jobs) {
+      if (!j.started || j.done) continue;
+      readProgress(j);
+      int status = 0;
+      if (waitpid(j.pid, &status, WNOHANG) == j.pid) {
+        j.done = true;
+        j.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        readProgress(j);
+        std::fprintf(out, "%s%s: %s (%.1f s simulated, %.2fx real time)\n", tty ? "\r\033[K" : "",
+                     j.name.c_str(), j.exit_code == 0 ? "done" : "FAILED, see its log", j.sim_s,
+                     j.wall_s > 0 ? j.sim_s / j.wall_s : 0.0);
+      }
+    }
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (std::all_of(jobs.begin(), jobs.end(), [](const RunJob& j) { return j.done; })) break;
+    if (tty) {
+      std::fprintf(out, "\r\033[K%s", statusLine(jobs, elapsed).c_str());
+      std::fflush(out);
+    } else if (Clock::now() - last_print > std::chrono::seconds(10)) {
+      std::fprintf(out, "%s\n", statusLine(jobs, elapsed).c_str());
+      std::fflush(out);
+      last_print = Clock::now();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace rvio::sim
