@@ -43,7 +43,7 @@ rvio_add_tests(unit/estimator unit estimator)
 rvio_add_tests(unit/eval unit eval)
 rvio_add_tests(unit/sensors unit sensors)
 rvio_add_tests(unit/world unit world)
-rvio_add_tests(unit/render unit render)
+rvio_add_tests(unit/render unit render opencv_features2d)  # corner counts of rendered frames
 rvio_add_tests(unit/stream unit stream)
 rvio_add_tests(unit/pipeline unit pipeline)
 rvio_add_tests(unit/harness unit harness)

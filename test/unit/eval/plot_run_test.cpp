@@ -80,7 +80,7 @@ TEST(PlotRun, WritesTheThreeFigures) {
   const RunMetrics m = writeFixtureRun(dir);
   EXPECT_TRUE(m.find("rio")->failed);  // so the figure labels it "(failed)"
   EXPECT_FALSE(m.find("radvio")->failed) << m.find("radvio")->failure_reason;
-  const process::ProcessResult r = runPlotScript(kScript, dir.string());
+  const rvio::process::ProcessResult r = runPlotScript(kScript, dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* png : {"xy.png", "radar_updates.png", "radar_extrinsic.png"}) {
     const fs::path p = dir / "figures" / png;
@@ -102,14 +102,14 @@ TEST(PlotRun, MissingInputsAreSkippedNotFatal) {
   std::ofstream(dir / "vio.tum") << "0 0 0 0 0 0 0 1\n1 nan 0 0 0 0 0 1\ngarbage\n";
   std::ofstream(dir / "vio_updates.csv") << "t,radar_points\n0,3\n";  // doppler_inliers missing
   std::ofstream(dir / "metrics.json") << "{ not json";
-  const process::ProcessResult r = runPlotScript(kScript, dir.string());
+  const rvio::process::ProcessResult r = runPlotScript(kScript, dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir / "figures" / "xy.png")) << r.output;
   EXPECT_FALSE(fs::exists(dir / "figures" / "radar_updates.png"));
   EXPECT_NE(r.output.find("missing column(s) doppler_inliers"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("radar_extrinsic.png skipped"), std::string::npos) << r.output;
 
-  const process::ProcessResult bad = runPlotScript(kScript, (dir / "no_such_dir").string());
+  const rvio::process::ProcessResult bad = runPlotScript(kScript, (dir / "no_such_dir").string());
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.output.find("is not a folder"), std::string::npos) << bad.output;
 }

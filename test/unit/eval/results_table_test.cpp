@@ -128,7 +128,7 @@ TEST(ResultsTable, WrittenFromRunFoldersByTheCommand) {
   args.push_back("--keep-order");
   args.push_back("--out");
   args.push_back((root / "out").string());
-  const process::ProcessResult p = process::runProcess(args);
+  const rvio::process::ProcessResult p = rvio::process::runProcess(args);
   ASSERT_EQ(p.exit_code, 0) << p.output;
   std::ifstream md(root / "out" / "results.md"), csv(root / "out" / "results.csv");
   std::stringstream md_text, csv_text;
@@ -138,12 +138,14 @@ TEST(ResultsTable, WrittenFromRunFoldersByTheCommand) {
   EXPECT_EQ(md_text.str(), want.markdown);
   EXPECT_EQ(csv_text.str(), want.csv);
 
-  const process::ProcessResult missing = process::runProcess({RVIO_RADVIO_EXE, "table", (root / "nope").string()});
+  const rvio::process::ProcessResult missing =
+      rvio::process::runProcess({RVIO_RADVIO_EXE, "table", (root / "nope").string()});
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.output.find("nope: no such run folder or metrics.json file"), std::string::npos)
       << missing.output;
   std::filesystem::create_directories(root / "empty_run");
-  const process::ProcessResult empty = process::runProcess({RVIO_RADVIO_EXE, "table", (root / "empty_run").string()});
+  const rvio::process::ProcessResult empty =
+      rvio::process::runProcess({RVIO_RADVIO_EXE, "table", (root / "empty_run").string()});
   EXPECT_EQ(empty.exit_code, 1);
   EXPECT_NE(empty.output.find("empty_run/metrics.json: not found"), std::string::npos)
       << empty.output;
