@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include "rvio/process/process.h"
 #include "rvio/eval/run_metrics.h"
+#include "support/radvio_process.h"
 
 using namespace rvio::eval;
+using rvio::process::ProcessResult;
+using rvio::test_support::radvio;
 
 namespace {
 
@@ -31,18 +33,12 @@ std::string lineTum(const std::string& name, double slide, const std::string& ex
   return writeFile(name, text + extra);
 }
 
-rvio::process::ProcessResult radvio(const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {RVIO_RADVIO_EXE};
-  argv.insert(argv.end(), args.begin(), args.end());
-  return rvio::process::runProcess(argv);
-}
-
 }  // namespace
 
 TEST(EvalCommand, PrintsAndWritesMetrics) {
   const std::string gt = lineTum("gt.tum", 0.0), est = lineTum("est.tum", 0.01);
   const std::string json = kTmp + "/out.json";
-  const rvio::process::ProcessResult r = radvio({"eval", gt, est, "--json", json, "--name", "radvio"});
+  const ProcessResult r = radvio({"eval", gt, est, "--json", json, "--name", "radvio"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("status        ok"), std::string::npos) << r.output;
   // final drift: 0.4 m after 40 m = 1 cm/m
@@ -57,7 +53,7 @@ TEST(EvalCommand, PrintsAndWritesMetrics) {
 TEST(EvalCommand, BlownUpEstimateIsAFailedResultNotAnError) {
   const std::string gt = lineTum("gt2.tum", 0.0);
   const std::string est = writeFile("nan.tum", "0 0 0 0 0 0 0 1\n0.1 nan 0 0 0 0 0 1\n");
-  const rvio::process::ProcessResult r = radvio({"eval", gt, est});
+  const ProcessResult r = radvio({"eval", gt, est});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("status        failed: non-finite pose"), std::string::npos) << r.output;
 }
@@ -65,7 +61,7 @@ TEST(EvalCommand, BlownUpEstimateIsAFailedResultNotAnError) {
 TEST(EvalCommand, BadFilesAndArgumentsGiveClearErrors) {
   const std::string gt = lineTum("gt3.tum", 0.0);
   const std::string bad = writeFile("short_row.tum", "0 0 0 0 0 0 0 1\n0.1 1 2 3\n");
-  rvio::process::ProcessResult r = radvio({"eval", gt, bad});
+  ProcessResult r = radvio({"eval", gt, bad});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.output.find("short_row.tum:2: expected 8 numbers"), std::string::npos) << r.output;
 
@@ -88,7 +84,7 @@ TEST(EvalCommand, EstimateStampWithoutGroundTruthIsAnError) {
   // ground truth 0..4 s at 10 Hz; an estimate pose at 4.5 s has no ground truth to compare with
   const std::string gt = lineTum("gt4.tum", 0.0);
   const std::string est = lineTum("late.tum", 0.0, "4.5 45 0 0 0 0 0 1\n");
-  rvio::process::ProcessResult r = radvio({"eval", gt, est});
+  ProcessResult r = radvio({"eval", gt, est});
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("late.tum against "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("estimate stamp t=4.500000 s is outside the ground truth [0.000000 s, "
