@@ -1,19 +1,16 @@
 #include "rvio/sim/harness/run_jobs.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
-extern char** environ;
+#include "rvio/process/process.h"
 
 namespace rvio::sim {
 
@@ -22,25 +19,19 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-void start(RunJob& job, const std::string& exe, const std::vector<std::string>& run_args) {
+// Starts `job`'s child; a program that cannot start is a job ended with 127, its log saying why.
+std::optional<process::Child> start(RunJob& job, const std::string& exe,
+                                    const std::vector<std::string>& run_args) {
   std::vector<std::string> argv = {exe, "run", job.scenario_file, "--progress", job.progress_file};
   argv.insert(argv.end(), run_args.begin(), run_args.end());
-  std::vector<char*> cargv;
-  for (std::string& a : argv) cargv.push_back(a.data());
-  cargv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, job.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  const int rc = posix_spawn(&job.pid, cargv[0], &actions, nullptr, cargv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
   job.started = true;
-  if (rc != 0) {
+  try {
+    return process::spawn(argv, {process::Output::toFile(job.log_file)});
+  } catch (const std::runtime_error& e) {
     job.done = true;
     job.exit_code = 127;
-    std::ofstream(job.log_file) << "cannot start " << argv[0] << ": " << std::strerror(rc) << "\n";
+    std::ofstream(job.log_file) << e.what() << "\n";
+    return std::nullopt;
   }
 }
 
@@ -114,23 +105,23 @@ double runJobs(std::vector<RunJob>& jobs, const std::string& exe,
   const bool tty = isatty(fileno(out));
   const auto t0 = Clock::now();
   auto last_print = t0 - std::chrono::hours(1);
+  std::vector<std::optional<process::Child>> children(jobs.size());
   while (true) {
     int running = 0;
     for (RunJob& j : jobs) running += j.started && !j.done;
-    for (RunJob& j : jobs) {
-      if (running >= jobs_at_once) break;
-      if (!j.started) {
-        start(j, exe, run_args);
+    for (size_t i = 0; i < jobs.size() && running < jobs_at_once; ++i) {
+      if (!jobs[i].started) {
+        children[i] = start(jobs[i], exe, run_args);
         ++running;
       }
     }
-    for (RunJob& j : jobs) {
-      if (!j.started || j.done) continue;
+    for (size_t i = 0; i < jobs.size(); ++i) {
+      RunJob& j = jobs[i];
+      if (!children[i] || j.done) continue;
       readProgress(j);
-      int status = 0;
-      if (waitpid(j.pid, &status, WNOHANG) == j.pid) {
+      if (const std::optional<int> code = children[i]->poll()) {
         j.done = true;
-        j.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        j.exit_code = *code;
         readProgress(j);
         std::fprintf(out, "%s%s: %s (%.1f s simulated, %.2fx real time)\n", tty ? "\r\033[K" : "",
                      j.name.c_str(), j.exit_code == 0 ? "done" : "FAILED, see its log", j.sim_s,

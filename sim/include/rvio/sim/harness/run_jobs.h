@@ -1,12 +1,10 @@
-// Flying many scenarios at once, each in its own `radvio run` process (posix_spawn: never a fork
-// of a process that holds OSMesa or MuJoCo state), a few at a time, with a progress display.
-// Used by `radvio suite` and `radvio sweep`.
+// Flying many scenarios at once, each in its own `radvio run` process (rvio/process: spawned,
+// never a fork of a process that holds OSMesa or MuJoCo state), a few at a time, with a progress
+// display. Used by `radvio suite` and `radvio sweep`.
 //
 // Each child runs `EXE run SCENARIO --progress PROGRESS_FILE RUN_ARGS...`, its stdout and stderr
 // in LOG_FILE; it rewrites the progress file with "sim_s total_s wall_s" every simulated second.
 #pragma once
-
-#include <sys/types.h>
 
 #include <cstdio>
 #include <string>
@@ -18,7 +16,6 @@ struct RunJob {
   std::string scenario_file, name;     ///< name: the run folder's (the scenario's `name`)
   std::string progress_file, log_file;
   // filled while running
-  pid_t pid = -1;
   bool started = false, done = false;
   int exit_code = -1;  ///< 128 + N if killed by signal N, 127 if it could not start
   double sim_s = 0, total_s = 0, wall_s = 0;
