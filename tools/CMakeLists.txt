@@ -1,11 +1,15 @@
-# The `radvio` program. Its commands live one per file, cmd_<name>.cpp, and register themselves.
+# The `radvio` program. Its commands live one per file, cmd_<name>.cpp, and register themselves
+# (radvio/command.h).
 #   radvio      replay, eval, table, plot, version: datasets and run folders, no simulator (links
 #               neither MuJoCo nor OSMesa, so it runs on a robot's computer or a cluster node)
 #   radvio-sim  run, record, sim, suite, sweep: the simulator's commands; `radvio run ...` hands
 #               its arguments to the radvio-sim beside it, so users type one program name
-add_library(radvio_cli STATIC radvio/main.cpp radvio/args.cpp radvio/run_common.cpp)
+# Command lines are parsed by CLI11 (Debian libcli11-dev, header-only): a subcommand per command,
+# its options with their checks declared in its cmd_<name>.cpp.
+find_package(CLI11 2.1 CONFIG REQUIRED)
+add_library(radvio_cli STATIC radvio/main.cpp radvio/option_checks.cpp radvio/run_common.cpp)
 target_include_directories(radvio_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/radvio)
-target_link_libraries(radvio_cli PUBLIC pipeline stream eval process)
+target_link_libraries(radvio_cli PUBLIC CLI11::CLI11 pipeline stream eval process)
 rvio_target_defaults(radvio_cli)
 target_compile_definitions(radvio_cli PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

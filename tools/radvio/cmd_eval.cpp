@@ -2,10 +2,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <stdexcept>
 
-#include "args.h"
 #include "command.h"
+#include "option_checks.h"
 #include "rvio/eval/drift.h"
 #include "rvio/eval/run_metrics.h"
 
@@ -36,42 +37,22 @@ void printStats(const char* label, const std::optional<eval::ErrorStats>& s, con
               count);
 }
 
-int runEval(const std::vector<std::string>& args) {
-  ArgParser p(
-      "radvio eval",
-      "Score an estimated trajectory against ground truth, both TUM files\n"
-      "('t tx ty tz qx qy qz qw'). Every estimated pose is compared with the ground truth\n"
-      "at exactly its stamp: position interpolated linearly, attitude by slerp between the\n"
-      "two ground-truth samples around it. A stamp outside the ground truth, or between\n"
-      "samples more than --max-gt-gap apart, is an error (exit 1). APE: translation RMSE\n"
-      "after alignment by the first pose (evo --align_origin). RPE over --delta metres,\n"
-      "pairs from the estimate (evo's default): consecutive segments, and all pairs\n"
-      "(+-10% tolerance, evo --all_pairs). Final drift and return-to-start drift in cm/m\n"
-      "of ground-truth path length. Failures (NaN, divergence, early stop) are reported,\n"
-      "exit code 0.");
-  p.positional("GT.tum EST.tum", "ground truth, then the estimate", 2)
-      .option("json", "OUT", "also write the metrics as metrics.json-style JSON to OUT")
-      .option("name", "LABEL", "configuration name used in the JSON", std::string("estimate"))
-      .option("max-gt-gap",
-              "S",
-              "longest ground-truth interval interpolated over [s]",
-              std::string("0.02"))
-      .option("t-offset", "S", "offset added to the estimate's stamps [s]", std::string("0"))
-      .option("delta", "M", "RPE segment length [m]", std::string("10"))
-      .option("length", "M", "ground-truth path length [m] (default: from GT.tum)");
+struct EvalArgs {
+  std::string gt_path, est_path;
+  std::optional<std::string> json;
+  std::string name = "estimate";
+  double max_gt_gap_s = 0.02, t_offset_s = 0, delta_m = 10;
+  std::optional<double> length_m;
+};
+
+int runEval(const EvalArgs& args) {
   eval::EvaluationOptions options;
-  try {
-    if (!p.parse(args)) return 0;
-    options.association.max_gap_ns = secondsToNs(p.getDouble("max-gt-gap", 0.0, 1e3));
-    options.association.estimate_offset_ns = secondsToNs(p.getDouble("t-offset", -1e9, 1e9));
-    options.rpe_delta_m = p.getDouble("delta", 1e-6, 1e9);
-    if (p.has("length")) options.path_length_m = p.getDouble("length", 1e-9, 1e12);
-  } catch (const UsageError& e) {
-    std::cerr << "radvio eval: " << e.what() << "\n\n" << p.help();
-    return 2;
-  }
-  const std::string& gt_path = p.positionals()[0];
-  const std::string& est_path = p.positionals()[1];
+  options.association.max_gap_ns = secondsToNs(args.max_gt_gap_s);
+  options.association.estimate_offset_ns = secondsToNs(args.t_offset_s);
+  options.rpe_delta_m = args.delta_m;
+  options.path_length_m = args.length_m;
+  const std::string& gt_path = args.gt_path;
+  const std::string& est_path = args.est_path;
   const eval::Trajectory gt = eval::readTum(gt_path);
   if (gt.empty()) throw std::runtime_error(gt_path + ": no pose in the file");
   const eval::Trajectory est = eval::readTum(est_path, eval::NonFiniteValues::kAccept);
@@ -80,7 +61,7 @@ int runEval(const std::vector<std::string>& args) {
   eval::ConfigurationMetrics m;
   eval::Association a;
   try {
-    m = eval::evaluateConfiguration(p.get("name"), gt, est, options);
+    m = eval::evaluateConfiguration(args.name, gt, est, options);
     a = eval::associate(gt, est, options.association);
   } catch (const std::invalid_argument& e) {  // a stamp without ground truth: name both files
     throw std::runtime_error(est_path + " against " + gt_path + ": " + e.what());
@@ -110,7 +91,7 @@ int runEval(const std::vector<std::string>& args) {
   std::printf(
       "%-44s%s\n", "return-to-start drift", value(m.return_to_start_cm_per_m, "cm/m").c_str());
 
-  if (const auto out = p.getOptional("json")) {
+  if (const auto& out = args.json) {
     eval::RunMetrics run;
     run.scenario = std::filesystem::path(est_path).stem().string();
     run.length_m = length;
@@ -122,7 +103,46 @@ int runEval(const std::vector<std::string>& args) {
   return 0;
 }
 
-const CommandRegistration reg{"eval", &runEval};
+CommandRun defineEval(CLI::App& cmd) {
+  auto args = std::make_shared<EvalArgs>();
+  cmd.footer(
+      "Score an estimated trajectory against ground truth, both TUM files\n"
+      "('t tx ty tz qx qy qz qw'). Every estimated pose is compared with the ground truth\n"
+      "at exactly its stamp: position interpolated linearly, attitude by slerp between the\n"
+      "two ground-truth samples around it. A stamp outside the ground truth, or between\n"
+      "samples more than --max-gt-gap apart, is an error (exit 1). APE: translation RMSE\n"
+      "after alignment by the first pose (evo --align_origin). RPE over --delta metres,\n"
+      "pairs from the estimate (evo's default): consecutive segments, and all pairs\n"
+      "(+-10% tolerance, evo --all_pairs). Final drift and return-to-start drift in cm/m\n"
+      "of ground-truth path length. Failures (NaN, divergence, early stop) are reported,\n"
+      "exit code 0.");
+  cmd.add_option("GT.tum", args->gt_path, "the ground truth")->required()->type_name("");
+  cmd.add_option("EST.tum", args->est_path, "the estimate")->required()->type_name("");
+  cmd.add_option("--json", args->json, "also write the metrics as metrics.json-style JSON to OUT")
+      ->type_name("OUT");
+  cmd.add_option("--name", args->name, "configuration name used in the JSON")
+      ->type_name("LABEL")
+      ->capture_default_str();
+  cmd.add_option("--max-gt-gap", args->max_gt_gap_s,
+                 "longest ground-truth interval interpolated over [s]")
+      ->type_name("S")
+      ->check(numberIn(0.0, 1e3))
+      ->capture_default_str();
+  cmd.add_option("--t-offset", args->t_offset_s, "offset added to the estimate's stamps [s]")
+      ->type_name("S")
+      ->check(numberIn(-1e9, 1e9))
+      ->capture_default_str();
+  cmd.add_option("--delta", args->delta_m, "RPE segment length [m]")
+      ->type_name("M")
+      ->check(numberIn(1e-6, 1e9))
+      ->capture_default_str();
+  cmd.add_option("--length", args->length_m, "ground-truth path length [m] (default: from GT.tum)")
+      ->type_name("M")
+      ->check(numberIn(1e-9, 1e12));
+  return [args] { return runEval(*args); };
+}
+
+const CommandRegistration reg{"eval", &defineEval};
 
 }  // namespace
 }  // namespace rvio::tools

@@ -3,43 +3,34 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
-#include "args.h"
 #include "command.h"
+#include "option_checks.h"
 #include "run_common.h"
-#include "rvio/config/yaml_config.h"
 #include "rvio/sim/stream/dataset.h"
 
 namespace rvio::tools {
 namespace {
 
-int runReplay(const std::vector<std::string>& args) {
-  ArgParser p("radvio replay",
-              "Run estimator configurations on a dataset folder (EuRoC/ASL layout, see README\n"
-              "'Datasets'; written by radvio record or by you). Writes DIR/<name>/ as radvio run\n"
-              "does; for a recording of a run, with the same seed, the estimates are byte-identical.");
-  p.positional("DATASET", "the dataset folder")
-      .option("out", "DIR", "folder for the run folder", "runs")
-      .option("configs", "LIST", "comma-separated configurations", "rio,vio,radvio,rrxio")
-      .option("name", "NAME", "run folder name (default: the dataset's name)")
-      .option("jobs", "N",
-              "estimator threads: configurations spread over N threads while the main thread\n"
-              "reads and decodes the dataset; 0 = all on the main thread (as radvio run).\n"
-              "Same estimates for every N (default: one thread per configuration)")
-      .flag("save-features", "write each image with the tracked features drawn on it (PNG) "
-                             "into DIR/<name>/features/<config>/")
-      .flag("no-figures", "skip the matplotlib figures")
-      .flag("no-faults", "ignore the recorded scenario's faults: (dataset.yaml) and replay the "
-                         "undamaged stream");
-  addEstimatorOptions(p);
+struct ReplayArgs {
+  std::string dataset;
+  std::string out = "runs";
+  std::string configs = "rio,vio,radvio,rrxio";
+  std::optional<std::string> name;
+  std::optional<int> jobs;
+  bool save_features = false, no_figures = false, no_faults = false;
+  EstimatorArgs estimator;
+};
+
+int runReplay(const ReplayArgs& args) {
   try {
-    if (!p.parse(args)) return 0;
-    const auto configs = parseConfigurationList(p.get("configs"));
-    sim::EstimatorSettings settings = estimatorSettings(p);  // options checked before reading
-    const int jobs = p.has("jobs") ? static_cast<int>(p.getInt("jobs", 0, 64))
-                                   : static_cast<int>(configs.size());
+    const auto configs = configurationList(args.configs);
+    // a bad --estimator-config file is found before the dataset is read
+    sim::EstimatorSettings settings = estimatorSettings(args.estimator);
+    const int jobs = args.jobs.value_or(static_cast<int>(configs.size()));
     const auto t0 = std::chrono::steady_clock::now();
-    const sim::DatasetReader dataset(p.positionals()[0]);
+    const sim::DatasetReader dataset(args.dataset);
     if (dataset.calibration().radar && !dataset.calibration().radar->doppler_noise_std_mps) {
       std::cerr << "radvio replay: radar0/radar.yaml states no doppler_noise_std_mps: the Doppler "
                    "noise variance is the estimator's default, "
@@ -47,13 +38,13 @@ int runReplay(const std::vector<std::string>& args) {
                 << " m²/s², unless --estimator-config sets radar.doppler.noise_variance\n";
     }
     // the recording's prior (its scenario's), unless the command line gives one
-    settings = estimatorSettings(p, dataset.info().estimator);
+    settings = estimatorSettings(args.estimator, dataset.info().estimator);
     sim::RunPipeline pipeline(configs, dataset.calibration(), settings, jobs);
-    const std::string name = p.has("name") ? p.get("name") : dataset.info().name;
-    if (p.has("save-features")) pipeline.saveFeatureImages(p.get("out") + "/" + name);
+    const std::string name = args.name.value_or(dataset.info().name);
+    if (args.save_features) pipeline.saveFeatureImages(args.out + "/" + name);
     // the recorded scenario's faults, damaging the stream as in its live run
     const sim::FaultSettings no_faults;
-    const sim::FaultSettings& recorded = p.has("no-faults") ? no_faults : dataset.info().faults;
+    const sim::FaultSettings& recorded = args.no_faults ? no_faults : dataset.info().faults;
     sim::FaultInjector faults(recorded, dataset.info().seed, pipeline);
     dataset.play(faults);
     faults.finish();
@@ -64,7 +55,7 @@ int runReplay(const std::vector<std::string>& args) {
     run.scenario = name;
     run.ground_truth = sim::groundTruthTrajectory(dataset.groundTruth());
     if (run.ground_truth.empty()) {
-      std::cerr << "radvio replay: " << p.positionals()[0]
+      std::cerr << "radvio replay: " << args.dataset
                 << " has no state_groundtruth_estimate0/data.csv: the estimates are written "
                    "without metrics\n";
     }
@@ -81,29 +72,54 @@ int runReplay(const std::vector<std::string>& args) {
       run.radar_extrinsic_truth = truth;
     }
     if (run.ground_truth.empty()) {
-      std::filesystem::create_directories(p.get("out") + "/" + run.scenario);
+      std::filesystem::create_directories(args.out + "/" + run.scenario);
       for (const auto& o : pipeline.outputs()) {
-        eval::writeTum(p.get("out") + "/" + run.scenario + "/" + o.name + ".tum", o.estimate);
+        eval::writeTum(args.out + "/" + run.scenario + "/" + o.name + ".tum", o.estimate);
       }
       return 0;
     }
-    finishRun(p.get("out") + "/" + run.scenario, run, pipeline, !p.has("no-figures"));
+    finishRun(args.out + "/" + run.scenario, run, pipeline, !args.no_figures);
     std::printf("  replay: %.3f s wall for %zu IMU samples, %zu images, %zu radar scans\n", wall_s,
                 dataset.imuSamples(), dataset.images(), dataset.radarScans());
     return 0;
-  } catch (const UsageError& e) {
-    std::cerr << "radvio replay: " << e.what() << "\n\n" << p.help();
-    return 2;
   } catch (const sim::DatasetError& e) {
-    std::cerr << "radvio replay: bad dataset: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "radvio replay: " << e.what() << "\n";
-    return 1;
+    throw std::runtime_error(std::string("bad dataset: ") + e.what());
   }
 }
 
-const CommandRegistration reg{"replay", &runReplay};
+CommandRun defineReplay(CLI::App& cmd) {
+  auto args = std::make_shared<ReplayArgs>();
+  cmd.footer("Run estimator configurations on a dataset folder (EuRoC/ASL layout, see README\n"
+             "'Datasets'; written by radvio record or by you). Writes DIR/<name>/ as radvio run\n"
+             "does; for a recording of a run, with the same seed, the estimates are\n"
+             "byte-identical.");
+  // not checked while parsing: the dataset reader names what is missing (an input error, exit 1)
+  cmd.add_option("DATASET", args->dataset, "the dataset folder")->required()->type_name("");
+  cmd.add_option("--out", args->out, "folder for the run folder")
+      ->type_name("DIR")
+      ->capture_default_str();
+  addConfigurationsOption(cmd, args->configs);
+  cmd.add_option("--name", args->name, "run folder name (default: the dataset's name)")
+      ->type_name("NAME");
+  cmd.add_option("--jobs", args->jobs,
+                 "estimator threads: configurations spread over N threads while\n"
+                 "the main thread reads and decodes the dataset; 0 = all on the\n"
+                 "main thread (as radvio run). Same estimates for every N\n"
+                 "(default: one thread per configuration)")
+      ->type_name("N")
+      ->check(integerIn(0, 64));
+  cmd.add_flag("--save-features", args->save_features,
+               "write each image with the tracked features drawn on it (PNG) into\n"
+               "DIR/<name>/features/<config>/");
+  cmd.add_flag("--no-figures", args->no_figures, "skip the matplotlib figures");
+  cmd.add_flag("--no-faults", args->no_faults,
+               "ignore the recorded scenario's faults: (dataset.yaml) and replay\n"
+               "the undamaged stream");
+  addEstimatorOptions(cmd, args->estimator);
+  return [args] { return runReplay(*args); };
+}
+
+const CommandRegistration reg{"replay", &defineReplay};
 
 }  // namespace
 }  // namespace rvio::tools

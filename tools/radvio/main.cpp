@@ -1,11 +1,11 @@
-// radvio: the one command-line program of the project. `radvio --help` lists the subcommands.
-// Two executables share this main: `radvio` (no simulator: it links neither MuJoCo nor OSMesa)
-// and `radvio-sim` (the commands that fly the simulator). Each runs the commands it holds and
-// hands the others, arguments unchanged, to its sibling in the same folder (execv: the exit code,
-// the output and the signals are the sibling's own).
+// radvio: the one command-line program of the project, a CLI11 app with a subcommand per entry
+// of the command table; `radvio --help` lists them all. Two executables share this main: `radvio`
+// (no simulator: it links neither MuJoCo nor OSMesa) and `radvio-sim` (the commands that fly the
+// simulator). Each parses the commands it holds and hands the others, arguments unchanged, to its
+// sibling in the same folder before parsing (execv: the exit code, the output and the signals are
+// the sibling's own), since only the sibling knows their options.
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <exception>
@@ -14,6 +14,7 @@
 #include <map>
 
 #include "command.h"
+#include "rvio/config/yaml_config.h"
 
 namespace rvio::tools {
 namespace {
@@ -43,8 +44,13 @@ constexpr CommandInfo kCommands[] = {
 
 const char* programFile(Program p) { return p == Program::kRadvio ? "radvio" : "radvio-sim"; }
 
-std::map<std::string, CommandFn>& registry() {
-  static std::map<std::string, CommandFn> cmds;
+std::vector<std::string>& arguments() {
+  static std::vector<std::string> args;
+  return args;
+}
+
+std::map<std::string, CommandDefine>& registry() {
+  static std::map<std::string, CommandDefine> cmds;
   return cmds;
 }
 
@@ -53,15 +59,6 @@ const CommandInfo* findCommand(const std::string& name) {
     if (name == c.name) return &c;
   }
   return nullptr;
-}
-
-void printUsage(std::ostream& out) {
-  out << "usage: radvio <command> [options]   (radvio <command> --help for details)\n\n"
-      << "Radar-visual-inertial odometry test bench.\n\ncommands:\n";
-  for (const auto& c : kCommands) {
-    const size_t pad = 10 - std::min<size_t>(9, std::strlen(c.name));
-    out << "  " << c.name << std::string(pad, ' ') << c.summary << "\n";
-  }
 }
 
 /// Replaces this process by the sibling program holding `info`; returns only on failure.
@@ -80,41 +77,88 @@ int runInSibling(const CommandInfo& info, int argc, char** argv) {
   return 1;
 }
 
+// CLI11 names a missing option without its value ("--out is required"): add the value's name.
+std::string usageMessage(const CLI::App& cmd, const CLI::ParseError& e) {
+  if (dynamic_cast<const CLI::RequiredError*>(&e)) {
+    for (const CLI::Option* o : cmd.get_options()) {
+      if (o->get_required() && o->count() == 0 && !o->get_lnames().empty()) {
+        return o->get_name() + " " + o->get_type_name() + " is required";
+      }
+    }
+  }
+  return e.what();
+}
+
+// One line naming what is wrong, one pointing at the help; exit code 2.
+int usageError(const CLI::App& cmd, const std::string& message) {
+  const std::string name = cmd.get_parent() ? "radvio " + cmd.get_name() : "radvio";
+  std::cerr << name << ": " << message << "\nsee '" << name << " --help'\n";
+  return 2;
+}
+
 }  // namespace
 
-CommandRegistration::CommandRegistration(std::string name, CommandFn run) {
+std::string commandLine() {
+  std::string line = "radvio";
+  for (const std::string& a : arguments()) line += " " + a;
+  return line;
+}
+
+CommandRegistration::CommandRegistration(std::string name, CommandDefine define) {
   if (!findCommand(name)) {
     std::cerr << "radvio: internal error: command '" << name << "' is not in the command table\n";
     std::abort();
   }
-  registry()[name] = run;
+  registry()[name] = define;
 }
 
 }  // namespace rvio::tools
 
 int main(int argc, char** argv) {
   using namespace rvio::tools;
-  if (argc < 2) {
-    printUsage(std::cerr);
-    return 2;
+  arguments().assign(argv + 1, argv + argc);
+  const std::string first = argc > 1 ? argv[1] : "";
+  const CommandInfo* info = findCommand(first);
+  if (info && !registry().count(first)) return runInSibling(*info, argc, argv);
+
+  CLI::App app("Radar-visual-inertial odometry test bench.", "radvio");
+  app.get_formatter()->label("SUBCOMMAND", "COMMAND");  // shared with the commands' help
+  std::map<std::string, CommandRun> runs;
+  for (const CommandInfo& c : kCommands) {
+    CLI::App* cmd = app.add_subcommand(c.name, c.summary)->group("Commands");
+    const auto define = registry().find(c.name);
+    if (define != registry().end()) runs[c.name] = define->second(*cmd);
   }
-  const std::string name = argv[1];
-  if (name == "--help" || name == "-h" || name == "help") {
-    printUsage(std::cout);
-    return 0;
+  app.require_subcommand(1);
+  app.footer("radvio <command> --help documents each command.");
+  if (first.empty() || first == "help" || first == "-h" || first == "--help") {
+    (first.empty() ? std::cerr : std::cout) << app.help();
+    return first.empty() ? 2 : 0;
   }
-  const CommandInfo* info = findCommand(name);
   if (!info) {
-    std::cerr << "radvio: unknown command '" << name << "'\n\n";
-    printUsage(std::cerr);
-    return 2;
+    return usageError(app, first[0] == '-' ? "options follow the command: radvio <command> " + first
+                                           : "unknown command '" + first + "'");
   }
-  const auto local = registry().find(name);
-  if (local == registry().end()) return runInSibling(*info, argc, argv);
+
   try {
-    return local->second(std::vector<std::string>(argv + 2, argv + argc));
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();  // the chosen command's
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    const CLI::App& cmd = *app.get_subcommand(first);
+    return usageError(cmd, usageMessage(cmd, e));
+  }
+  const CLI::App& cmd = *app.get_subcommand(first);
+  try {
+    return runs.at(first)();
+  } catch (const UsageError& e) {
+    return usageError(cmd, e.what());
+  } catch (const rvio::config::ConfigError& e) {
+    std::cerr << e.what() << "\n";  // it names the file, line and key already
+    return 1;
   } catch (const std::exception& e) {
-    std::cerr << "radvio " << name << ": error: " << e.what() << "\n";
+    std::cerr << "radvio " << first << ": " << e.what() << "\n";
     return 1;
   }
 }

@@ -4,63 +4,101 @@
 #include <cstdio>
 #include <iostream>
 
-#include "args.h"
+#include "option_checks.h"
 #include "rvio/estimator/radar/odometry_overrides.h"
 #include "rvio/eval/plots.h"
 
 namespace rvio::tools {
+namespace {
 
-std::vector<std::string> parseConfigurationList(const std::string& list) {
+std::vector<std::string> splitAtCommas(const std::string& list) {
   std::vector<std::string> out;
   size_t start = 0;
-  const auto& known = sim::knownConfigurationNames();
   while (start <= list.size()) {
     const size_t comma = std::min(list.find(',', start), list.size());
-    const std::string name = list.substr(start, comma - start);
-    if (std::find(known.begin(), known.end(), name) == known.end()) {
-      std::string allowed;
-      for (const auto& k : known) allowed += (allowed.empty() ? "" : ", ") + k;
-      throw UsageError("--configs: unknown configuration '" + name + "' (allowed: " + allowed +
-                       ")");
-    }
-    if (std::find(out.begin(), out.end(), name) != out.end()) {
-      throw UsageError("--configs: '" + name + "' given twice");
-    }
-    out.push_back(name);
+    out.push_back(list.substr(start, comma - start));
     start = comma + 1;
   }
   return out;
 }
 
-void addEstimatorOptions(ArgParser& p) {
-  p.option("radar-prior-error-deg", "X,Y,Z",
-           "perturb every estimator's radar rotation prior by this rotation vector (degrees,\n"
-           "radar frame, q_BR ⊗ Exp(θ)), e.g. 0,80,0 (the paper's 80° about the radar y axis);\n"
-           "replaces the scenario's estimator.radar_rotation_prior_error_deg")
-      .option("estimator-config", "FILE", kEstimatorConfigHelp);
+// "" if `list` names known configurations, each once; else what is wrong.
+std::string configurationListProblem(const std::string& list) {
+  const auto& known = sim::knownConfigurationNames();
+  std::vector<std::string> seen;
+  for (const std::string& name : splitAtCommas(list)) {
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      return "unknown configuration '" + name + "' (allowed: " + joinNames(known) + ")";
+    }
+    if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
+      return "'" + name + "' given twice";
+    }
+    seen.push_back(name);
+  }
+  return "";
 }
 
-const char* const kEstimatorConfigHelp =
-    "YAML of estimator settings applied over every configuration's preset and the harness's\n"
-    "settings (estimator keys and radar:; under rio:/vio:/radvio:/rrxio: for one only;\n"
-    "see README 'Estimator settings')";
-
-sim::EstimatorSettings estimatorSettings(const ArgParser& p, sim::EstimatorSettings base) {
-  if (p.has("estimator-config")) {
-    base.overrides = estimator::radar::loadOdometryOverrides(p.get("estimator-config"));
-  }
-  if (!p.has("radar-prior-error-deg")) return base;
-  const std::string text = p.get("radar-prior-error-deg");
+// X,Y,Z degrees, or nullopt.
+std::optional<Eigen::Vector3d> parseRotationVector(const std::string& text) {
   Eigen::Vector3d v;
   char tail = 0;
   if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v.x(), &v.y(), &v.z(), &tail) != 3) {
-    throw UsageError("--radar-prior-error-deg: expected X,Y,Z (three numbers), got '" + text + "'");
+    return std::nullopt;
   }
-  const std::string problem = sim::checkRotationPriorError(v);
-  if (!problem.empty()) {
-    throw UsageError("--radar-prior-error-deg: must be " + problem + ", got '" + text + "'");
+  return v;
+}
+
+std::string rotationPriorProblem(const std::string& text) {
+  const auto v = parseRotationVector(text);
+  if (!v) return "expected X,Y,Z (three numbers), got '" + text + "'";
+  const std::string problem = sim::checkRotationPriorError(*v);
+  return problem.empty() ? "" : "must be " + problem + ", got '" + text + "'";
+}
+
+}  // namespace
+
+void addScenarioArgument(CLI::App& cmd, std::string& file, const std::string& help) {
+  cmd.add_option("SCENARIO.yaml", file, help)->required()->type_name("");
+}
+
+void addSeedOption(CLI::App& cmd, std::optional<uint64_t>& seed, const std::string& help) {
+  cmd.add_option("--seed", seed, help)->type_name("N")->check(integerIn(0, 9'000'000'000'000'000'000LL));
+}
+
+CLI::Option* addConfigurationsOption(CLI::App& cmd, std::string& list, const std::string& help) {
+  return cmd.add_option("--configs", list, help)
+      ->type_name("LIST")
+      ->capture_default_str()
+      ->check(CLI::Validator(configurationListProblem, ""));
+}
+
+std::vector<std::string> configurationList(const std::string& list) { return splitAtCommas(list); }
+
+void addEstimatorOptions(CLI::App& cmd, EstimatorArgs& args) {
+  cmd.add_option("--radar-prior-error-deg", args.radar_prior_error_deg,
+                 "perturb every estimator's radar rotation prior by this rotation\n"
+                 "vector (degrees, radar frame, q_BR ⊗ Exp(θ)), e.g. 0,80,0 (the\n"
+                 "paper's 80° about the radar y axis); replaces the scenario's\n"
+                 "estimator.radar_rotation_prior_error_deg")
+      ->type_name("X,Y,Z")
+      ->check(CLI::Validator(rotationPriorProblem, ""));
+  cmd.add_option("--estimator-config", args.estimator_config, kEstimatorConfigHelp)
+      ->type_name("FILE");
+}
+
+const char* const kEstimatorConfigHelp =
+    "YAML of estimator settings applied over every configuration's\n"
+    "preset and the harness's settings (estimator keys and radar:;\n"
+    "under rio:/vio:/radvio:/rrxio: for one only; see README\n"
+    "'Estimator settings')";
+
+sim::EstimatorSettings estimatorSettings(const EstimatorArgs& args, sim::EstimatorSettings base) {
+  if (args.estimator_config) {
+    base.overrides = estimator::radar::loadOdometryOverrides(*args.estimator_config);
   }
-  base.radar_rotation_prior_error_deg = v;
+  if (args.radar_prior_error_deg) {
+    base.radar_rotation_prior_error_deg = *parseRotationVector(*args.radar_prior_error_deg);
+  }
   return base;
 }
 

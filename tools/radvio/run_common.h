@@ -1,25 +1,45 @@
-// What `radvio run` and `radvio replay` share: the --configs list and writing a finished run.
+// What the commands that fly or replay share: the scenario and --seed arguments, the --configs
+// list, the estimator options and writing a finished run.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "args.h"
-#include "rvio/sim/stream/faults.h"
+#include "command.h"
 #include "rvio/sim/pipeline/run_pipeline.h"
+#include "rvio/sim/stream/faults.h"
 
 namespace rvio::tools {
 
-/// "rio,vio" -> {"rio", "vio"}; throws UsageError naming an unknown or repeated configuration.
-std::vector<std::string> parseConfigurationList(const std::string& list);
+/// Declares the SCENARIO.yaml argument of run, record and sim (read by loadScenario: a missing
+/// file is an input error naming it, exit 1).
+void addScenarioArgument(CLI::App& cmd, std::string& file, const std::string& help);
+/// Declares --seed N, the sensor-noise seed replacing the scenario's.
+void addSeedOption(CLI::App& cmd, std::optional<uint64_t>& seed,
+                   const std::string& help = "sensor-noise seed, replacing the scenario's seed");
 
-/// Declares --radar-prior-error-deg and --estimator-config on `p` (shared by run and replay).
-void addEstimatorOptions(ArgParser& p);
+/// Declares --configs on `cmd` (`list`'s value is the default), checked: every name known, none
+/// twice.
+CLI::Option* addConfigurationsOption(CLI::App& cmd, std::string& list,
+                                     const std::string& help = "comma-separated configurations");
+/// "rio,vio" -> {"rio", "vio"} (a list addConfigurationsOption has checked).
+std::vector<std::string> configurationList(const std::string& list);
+
+/// The options of addEstimatorOptions.
+struct EstimatorArgs {
+  std::optional<std::string> radar_prior_error_deg;  ///< "X,Y,Z", checked while parsing
+  std::optional<std::string> estimator_config;
+};
+/// Declares --radar-prior-error-deg and --estimator-config on `cmd` (shared by run and replay).
+void addEstimatorOptions(CLI::App& cmd, EstimatorArgs& args);
 /// Help of --estimator-config (also suite's).
 extern const char* const kEstimatorConfigHelp;
-/// `base` with the options of addEstimatorOptions applied; throws UsageError on a bad value and
-/// config::ConfigError on a bad --estimator-config file.
-sim::EstimatorSettings estimatorSettings(const ArgParser& p, sim::EstimatorSettings base = {});
+/// `base` with the options of addEstimatorOptions applied; throws config::ConfigError on a bad
+/// --estimator-config file.
+sim::EstimatorSettings estimatorSettings(const EstimatorArgs& args,
+                                         sim::EstimatorSettings base = {});
 
 /// Prints "  faults injected: name=n ..." (or that none happened).
 void printFaultReport(const sim::FaultCounts& counts);

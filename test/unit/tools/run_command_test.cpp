@@ -32,7 +32,7 @@ TEST(RunCommand, BadInputIsAClearError) {
   EXPECT_NE(r.output.find("--out DATASET is required"), std::string::npos) << r.output;
   r = radvio({"record", kShort, "--out", kTmp + "/ds", "--png-compression", "13"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("--png-compression expects an integer in [0, 12], got '13'"),
+  EXPECT_NE(r.output.find("--png-compression: expects an integer in [0, 12], got '13'"),
             std::string::npos) << r.output;
 
   std::stringstream text;

@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
-#include "args.h"
 #include "command.h"
+#include "option_checks.h"
 #include "run_common.h"
-#include "rvio/config/yaml_config.h"
 #include "rvio/eval/plots.h"
 #include "rvio/sim/harness/run_jobs.h"
 #include "rvio/sim/harness/sweep.h"
@@ -37,116 +37,137 @@ std::string sourcePath(const std::string& path) {
   return (fs::path(RVIO_SOURCE_DIR) / path).string();
 }
 
-sim::SweepSpec specFrom(const ArgParser& p) {
+struct SweepArgs {
+  std::optional<std::string> base_file, preset, param, values, set, name, out;
+  std::optional<double> duration_s;
+  int jobs = 2;
+  std::string configs = "rio,vio,radvio,rrxio";
+  std::optional<uint64_t> seed;
+  bool figures = false;
+};
+
+std::vector<std::string> presetNames() {
+  std::vector<std::string> names;
+  for (const sim::SweepPreset& p : sim::sweepPresets()) names.push_back(p.name);
+  return names;
+}
+
+// The preset's spec (if any) with the command line's options over it.
+sim::SweepSpec specFrom(const SweepArgs& args) {
   sim::SweepSpec spec;
-  if (p.has("preset")) {
-    spec = sim::sweepPreset(p.get("preset")).spec;
+  if (args.preset) {
+    spec = sim::sweepPreset(*args.preset).spec;
     spec.base_file = sourcePath(spec.base_file);
   }
-  if (p.positionals().size() > 1) throw UsageError("give one base scenario file");
-  if (!p.positionals().empty()) spec.base_file = p.positionals()[0];
+  if (args.base_file) spec.base_file = *args.base_file;
   if (spec.base_file.empty()) throw UsageError("give a base scenario file or --preset NAME");
-  if (!fs::is_regular_file(spec.base_file)) {
-    throw UsageError("no such scenario file: " + spec.base_file);
-  }
-  if (p.has("param")) spec.parameter = p.get("param");
+  if (args.param) spec.parameter = *args.param;
   if (spec.parameter.empty()) throw UsageError("--param PATH is required (or --preset NAME)");
-  if (p.has("values")) spec.values = sim::splitSweepValues(p.get("values"));
+  if (args.values) spec.values = sim::splitSweepValues(*args.values);
   if (spec.values.empty()) throw UsageError("--values LIST is required (or --preset NAME)");
-  if (p.has("set")) {
-    for (const auto& kv : sim::splitSweepSettings(p.get("set"))) spec.fixed.push_back(kv);
+  if (args.set) {
+    for (const auto& kv : sim::splitSweepSettings(*args.set)) spec.fixed.push_back(kv);
   }
-  if (p.has("duration")) spec.duration_s = p.getDouble("duration", 0.1, 86400.0);
-  if (p.has("name")) spec.name = p.get("name");
+  if (args.duration_s) spec.duration_s = args.duration_s;
+  if (args.name) spec.name = *args.name;
   return spec;
 }
 
-int runSweep(const std::vector<std::string>& args) {
-  ArgParser p("radvio sweep",
-              "Fly a scenario at every value of one parameter (a dotted key path of the scenario\n"
-              "file) and score every configuration at each: the variants (validated like any\n"
-              "scenario) in DIR/scenarios/, their runs in DIR/runs/ (radvio run each, --jobs at a\n"
-              "time, logs in DIR/logs/), then DIR/sweep.md, DIR/sweep.csv (value x configuration:\n"
-              "status, APE, RPE, drift, radar points and Doppler inliers per scan) and\n"
-              "DIR/sweep.png (APE against the parameter, x for failures; Doppler inliers).\n"
-              "Example: radvio sweep scenarios/field1.yaml --param trajectory.speed_mps\n"
-              "         --values 2,4,6,8,10,12 --duration 30 --out runs/sweeps/speed\n"
-              "Predefined sweeps (--preset NAME; --param/--values/--set/--duration override):\n" +
-                  presetList());
-  p.positional("BASE.yaml", "the base scenario (default: the preset's)", -1, 0)
-      .option("preset", "NAME", "a predefined sweep (see above)")
-      .option("param", "PATH", "the key path to sweep, e.g. trajectory.speed_mps")
-      .option("values", "LIST", "comma-separated values, in sweep order, e.g. 2,4,6")
-      .option("set", "LIST", "comma-separated PATH=VALUE set in every variant")
-      .option("duration", "S", "crop every flight to S seconds (duration_s of each variant)")
-      .option("name", "NAME", "the sweep's name (variant names NAME_<value>)")
-      .option("out", "DIR", "output folder (default runs/sweeps/<name>)")
-      .option("jobs", "N", "variants flown at a time", "2")
-      .option("configs", "LIST", "passed to radvio run", "rio,vio,radvio,rrxio")
-      .option("seed", "N", "passed to radvio run")
-      .flag("figures", "also draw each run's own figures (off: only sweep.png)");
-  try {
-    if (!p.parse(args)) return 0;
-    const int jobs_at_once = static_cast<int>(p.getInt("jobs", 1, 64));
-    const std::vector<std::string> configs = parseConfigurationList(p.get("configs"));
-    const sim::SweepSpec spec = specFrom(p);
-    const std::vector<sim::SweepVariant> variants = sim::makeSweepVariants(spec);
-    const std::string out =
-        p.has("out") ? p.get("out") : "runs/sweeps/" + sim::sweepName(spec);
-    const fs::path scenarios = fs::path(out) / "scenarios", runs = fs::path(out) / "runs";
-    fs::create_directories(scenarios);
-    std::vector<sim::RunJob> jobs;
-    for (const sim::SweepVariant& v : variants) {
-      const std::string file = (scenarios / (v.name + ".yaml")).string();
-      std::ofstream f(file);
-      f << v.yaml;
-      if (!f.flush()) throw std::runtime_error(file + ": cannot be written");
-      jobs.push_back(sim::makeRunJob(file, (fs::path(out) / "logs").string()));
-    }
-    std::vector<std::string> run_args = {"--out", runs.string(), "--configs", p.get("configs")};
-    if (p.has("seed")) run_args.insert(run_args.end(), {"--seed", p.get("seed")});
-    if (!p.has("figures")) run_args.push_back("--no-figures");
-    std::printf("sweep %s: %s = %zu values, %zu configurations, %d at a time -> %s\n",
-                sim::sweepName(spec).c_str(), spec.parameter.c_str(), variants.size(),
-                configs.size(), jobs_at_once, out.c_str());
-    std::fflush(stdout);
-    const double wall = sim::runJobs(jobs, sim::selfExecutable(), run_args, jobs_at_once);
-
-    const auto points = sim::collectSweepPoints(variants, runs.string(), configs);
-    const sim::SweepTable table = sim::writeSweepTable(spec, points, configs, out);
-    const rvio::process::ProcessResult plot = rvio::process::runProcess(
-        {eval::systemPython(), std::string(RVIO_SOURCE_DIR) + "/tools/plot_sweep.py", out,
-         spec.parameter});
-    if (plot.exit_code != 0) std::cerr << "sweep.png: " << plot.output;
-    std::printf("\n%s\n", table.markdown.c_str());
-    int without = 0;
-    for (const sim::RunJob& j : jobs) {
-      if (j.exit_code != 0) {
-        ++without;
-        std::printf("%s: radvio run exit %d, log %s\n", j.name.c_str(), j.exit_code,
-                    j.log_file.c_str());
-      }
-    }
-    std::printf("sweep: %zu runs in %.1f s wall, %d without results; %s/sweep.md, sweep.csv, "
-                "sweep.png\n",
-                jobs.size(), wall, without, out.c_str());
-    return without ? 1 : 0;
-  } catch (const UsageError& e) {
-    std::cerr << "radvio sweep: " << e.what() << "\n\n" << p.help();
-    return 2;
+int runSweep(const SweepArgs& args) {
+  const std::vector<std::string> configs = configurationList(args.configs);
+  sim::SweepSpec spec;
+  std::vector<sim::SweepVariant> variants;
+  try {  // a bad path or value is a usage error, found before anything flies
+    spec = specFrom(args);
+    variants = sim::makeSweepVariants(spec);
   } catch (const sim::SweepError& e) {
-    std::cerr << "radvio sweep: " << e.what() << "\n";
-    return 2;
-  } catch (const config::ConfigError& e) {
-    std::cerr << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "radvio sweep: " << e.what() << "\n";
-    return 1;
+    throw UsageError(e.what());
   }
+  const std::string out = args.out.value_or("runs/sweeps/" + sim::sweepName(spec));
+  const fs::path scenarios = fs::path(out) / "scenarios", runs = fs::path(out) / "runs";
+  fs::create_directories(scenarios);
+  std::vector<sim::RunJob> jobs;
+  for (const sim::SweepVariant& v : variants) {
+    const std::string file = (scenarios / (v.name + ".yaml")).string();
+    std::ofstream f(file);
+    f << v.yaml;
+    if (!f.flush()) throw std::runtime_error(file + ": cannot be written");
+    jobs.push_back(sim::makeRunJob(file, (fs::path(out) / "logs").string()));
+  }
+  std::vector<std::string> run_args = {"--out", runs.string(), "--configs", args.configs};
+  if (args.seed) run_args.insert(run_args.end(), {"--seed", std::to_string(*args.seed)});
+  if (!args.figures) run_args.push_back("--no-figures");
+  std::printf("sweep %s: %s = %zu values, %zu configurations, %d at a time -> %s\n",
+              sim::sweepName(spec).c_str(), spec.parameter.c_str(), variants.size(),
+              configs.size(), args.jobs, out.c_str());
+  std::fflush(stdout);
+  const double wall = sim::runJobs(jobs, sim::selfExecutable(), run_args, args.jobs);
+
+  const auto points = sim::collectSweepPoints(variants, runs.string(), configs);
+  const sim::SweepTable table = sim::writeSweepTable(spec, points, configs, out);
+  const rvio::process::ProcessResult plot = rvio::process::runProcess(
+      {eval::systemPython(), std::string(RVIO_SOURCE_DIR) + "/tools/plot_sweep.py", out,
+       spec.parameter});
+  if (plot.exit_code != 0) std::cerr << "sweep.png: " << plot.output;
+  std::printf("\n%s\n", table.markdown.c_str());
+  int without = 0;
+  for (const sim::RunJob& j : jobs) {
+    if (j.exit_code != 0) {
+      ++without;
+      std::printf("%s: radvio run exit %d, log %s\n", j.name.c_str(), j.exit_code,
+                  j.log_file.c_str());
+    }
+  }
+  std::printf("sweep: %zu runs in %.1f s wall, %d without results; %s/sweep.md, sweep.csv, "
+              "sweep.png\n",
+              jobs.size(), wall, without, out.c_str());
+  return without ? 1 : 0;
 }
 
-const CommandRegistration reg{"sweep", &runSweep};
+CommandRun defineSweep(CLI::App& cmd) {
+  auto args = std::make_shared<SweepArgs>();
+  cmd.footer(
+      "Fly a scenario at every value of one parameter (a dotted key path of the scenario\n"
+      "file) and score every configuration at each: the variants (validated like any\n"
+      "scenario) in DIR/scenarios/, their runs in DIR/runs/ (radvio run each, --jobs at a\n"
+      "time, logs in DIR/logs/), then DIR/sweep.md, DIR/sweep.csv (value x configuration:\n"
+      "status, APE, RPE, drift, radar points and Doppler inliers per scan) and\n"
+      "DIR/sweep.png (APE against the parameter, x for failures; Doppler inliers).\n"
+      "Example: radvio sweep scenarios/field1.yaml --param trajectory.speed_mps\n"
+      "         --values 2,4,6,8,10,12 --duration 30 --out runs/sweeps/speed\n"
+      "Predefined sweeps (--preset NAME; --param/--values/--set/--duration override):\n" +
+      presetList());
+  cmd.add_option("BASE.yaml", args->base_file, "the base scenario (default: the preset's)")
+      ->check(CLI::ExistingFile.description(""))
+      ->type_name("");
+  cmd.add_option("--preset", args->preset, "a predefined sweep (listed below)")
+      ->type_name("NAME")
+      ->check(oneOf(presetNames(), "sweep"));
+  cmd.add_option("--param", args->param, "the key path to sweep, e.g. trajectory.speed_mps")
+      ->type_name("PATH");
+  cmd.add_option("--values", args->values, "comma-separated values, in sweep order, e.g. 2,4,6")
+      ->type_name("LIST");
+  cmd.add_option("--set", args->set, "comma-separated PATH=VALUE set in every variant")
+      ->type_name("LIST");
+  cmd.add_option("--duration", args->duration_s,
+                 "crop every flight to S seconds (duration_s of each variant)")
+      ->type_name("S")
+      ->check(numberIn(0.1, 86400.0));
+  cmd.add_option("--name", args->name, "the sweep's name (variant names NAME_<value>)")
+      ->type_name("NAME");
+  cmd.add_option("--out", args->out, "output folder (default runs/sweeps/<name>)")
+      ->type_name("DIR");
+  cmd.add_option("--jobs", args->jobs, "variants flown at a time")
+      ->type_name("N")
+      ->check(integerIn(1, 64))
+      ->capture_default_str();
+  addConfigurationsOption(cmd, args->configs, "passed to radvio run");
+  addSeedOption(cmd, args->seed, "passed to radvio run");
+  cmd.add_flag("--figures", args->figures, "also draw each run's own figures (off: only sweep.png)");
+  return [args] { return runSweep(*args); };
+}
+
+const CommandRegistration reg{"sweep", &defineSweep};
 
 }  // namespace
 }  // namespace rvio::tools
