@@ -1,5 +1,5 @@
-// The keys every metrics.json must carry (issue 7 §3, README "Metrics"), spelled out here for the
-// tests independently of the reader's own checks (rvio/eval/run_metrics.h).
+// The keys every metrics.json must carry (issue 7 §3, docs/metrics.md "metrics.json"), spelled
+// out here for the tests independently of the reader's own checks (rvio/eval/run_metrics.h).
 #pragma once
 
 namespace rvio::test_support {

@@ -3,8 +3,8 @@
 // MessageFanOut at its own pace. The producer blocks while the slowest consumer is `capacity`
 // messages behind, which bounds the decoded images in flight.
 //
-// Wake-ups are batched, since on two cores every one is a context switch (a four-configuration
-// forest1 replay made 66 k of them, one per message for whichever consumer was caught up): a
+// Wake-ups are batched, since on two cores every one is a context switch (one per message for
+// whichever consumer was caught up; docs/performance.md, "Replay"): a
 // consumer that ran dry sleeps until `kWakeBatch` messages are queued for it (or the queue is
 // closed), and a producer blocked on a full queue sleeps until the slowest consumer is
 // only three quarters of the capacity behind. What each consumer reads, and in which order, is

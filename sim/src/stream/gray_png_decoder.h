@@ -1,9 +1,9 @@
 // Fast decoding of the dataset's images (private to dataset_*.cpp). Replay spends most of its
-// non-estimator time decoding PNGs; libpng's zlib inflate is the bottleneck (3.2 ms for a noisy
-// 720x540 frame), libdeflate inflates the same stream in a third of that. So the common case, an
-// 8-bit grayscale non-interlaced PNG (what DatasetWriter writes), is decoded here: chunks checked
-// (lengths, CRCs), IDAT inflated by libdeflate (Adler-32 checked), rows unfiltered (PNG spec §9).
-// Any other PNG is handed to OpenCV; the pixels are the same either way.
+// non-estimator time decoding PNGs; libpng's zlib inflate is the bottleneck, and libdeflate
+// inflates the same stream several times faster (docs/performance.md, "Replay"). So the common
+// case, an 8-bit grayscale non-interlaced PNG (what DatasetWriter writes), is decoded here:
+// chunks checked (lengths, CRCs), IDAT inflated by libdeflate (Adler-32 checked), rows
+// unfiltered (PNG spec §9). Any other PNG is handed to OpenCV; the pixels are the same either way.
 #pragma once
 
 #include <cstdint>

@@ -2,10 +2,10 @@
 // §11: signature, IHDR, one IDAT, IEND), deflated by libdeflate at a chosen level.
 //
 // Why not cv::imwrite: a rendered frame with sensor noise shrinks only ~1.6x under deflate, and
-// inflating its Huffman-coded literals costs ~0.9 ms per 720x540 frame on replay, a fifth of a
-// four-configuration replay's CPU. Level 0 (the recorder's default) writes every row unfiltered
+// inflating its Huffman-coded literals costs a large share of a replay's CPU (docs/performance.md,
+// "Replay"). Level 0 (the recorder's default) writes every row unfiltered
 // (filter type 0) into stored deflate blocks: the file is the raw image plus 0.03 % of framing and
-// decoding it is a copy (~0.02 ms). OpenCV cannot write that (with an explicit level libpng picks
+// decoding it is a copy. OpenCV cannot write that (with an explicit level libpng picks
 // adaptive filters, Paeth included, per row). Levels 1-12 Sub-filter every row first (each byte
 // minus its left neighbour, as OpenCV's default does), for folders ~40 % smaller.
 #pragma once

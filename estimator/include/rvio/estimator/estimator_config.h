@@ -12,6 +12,7 @@
 //   vision:        {enabled, pyramid_levels, patch_size, min_level, max_level, ...}  (VisionConfig)
 //   health:        {max_speed_mps, max_position_m, max_covariance}
 //   imu_only_step_s: 0.1, max_measurement_latency_s: 0.5
+// Docs: docs/estimator.md.
 #pragma once
 
 #include <string>
@@ -57,10 +58,9 @@ struct VisionConfig {
   double refresh_score_ratio = 0.75;
   // Initialisation of new features.
   /// Fallback d when no median is available: 10 m (ρ = 0.1) with Var(ρ) = 4 ρ² (σ_ρ = 0.2, so
-  /// the 2σ range is d ≥ 1.7 m). ROVIO's handheld 2 m with 0.5 ρ² (σ_ρ = 0.35) put the flying
-  /// scenes' 5–30 m features 1–1.5σ too close with an overconfident prior: forest1 vio flew 3 %
-  /// too fast (mean velocity error 0.11 m/s, NEES 39) and field1 lost every ground feature out of
-  /// the predicted frame (drift 132 %); with 10 m / 4: 0.054 m/s, NEES 13.5, field1 2.3 %.
+  /// the 2σ range is d ≥ 1.7 m). ROVIO's handheld 2 m with 0.5 ρ² (σ_ρ = 0.35) puts the flying
+  /// scenes' 5–30 m features 1–1.5σ too close with an overconfident prior
+  /// (docs/results/2026-12-15-feature-init-distance.md).
   double init_distance_m = 10.0;
   double init_bearing_var = 1e-5;       ///< rad² per tangent axis
   double init_inv_distance_var_factor = 4.0;  ///< Var(ρ) = factor · ρ²

@@ -5,6 +5,7 @@
 // (each step uses the interpolated reading at its midpoint); the covariance is propagated ONCE
 // for the whole interval, with F and G of a single step of length t − t_state evaluated at the
 // state at t_state and the time-weighted mean IMU reading (ROVIO's merged prediction).
+// Docs: docs/estimator.md ("The filter").
 #pragma once
 
 #include "rvio/estimator/propagation/imu_buffer.h"
@@ -22,7 +23,7 @@ struct InitialCovariance {
   /// large heading variance (ROVIO's isotropic 0.1) is not harmless with a body-side attitude
   /// error: every tilt correction δθ* rotates the heading direction of the error state by ½δθ*
   /// (reset Jacobian), which leaks heading variance into tilt; the tilt-heading correlation then
-  /// lets vision "correct" the unobservable heading (forest1: a 27° heading jump in 0.5 s).
+  /// lets vision "correct" the unobservable heading (docs/results/2026-12-15-heading-gauge.md).
   double yaw = 0.0;
   double acc_bias = 1e-3;  ///< (m/s²)²
   double gyr_bias = 5e-7;  ///< (rad/s)²

@@ -15,8 +15,8 @@
 //   6. it lost track: the final position error (origin-aligned) exceeds
 //        max(min_final_error_m, max_final_drift_fraction × L)  (default max(2 m, 0.15·L)),
 //      i.e. a final drift above 15 cm/m. Check 5's L/2 lets slow IMU-only dead reckoning pass as
-//      "ok" (vio in total darkness ends 29 cm/m off on indoor_dark2_short, inside 0.5·L); every
-//      working configuration of the suite ends below 9 cm/m (the paper's worst is 1.03 cm/m).
+//      "ok"; working configurations end far below 15 cm/m (the paper's worst is 1.03 cm/m).
+// Docs: docs/metrics.md (docs/results/2026-12-15-failure-lost-check.md).
 #pragma once
 
 #include <optional>

@@ -1,5 +1,5 @@
 // Figures of a run: tools/plot_run.py (matplotlib, PNG) run on a run folder, writing
-// RUN_DIR/figures/. The files it reads are documented in README.md ("Run folder").
+// RUN_DIR/figures/. The files it reads are documented in docs/metrics.md ("Run folder").
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // Writing a run folder (DIR/<scenario>/): what `radvio run` produces, in the formats that
-// tools/plot_run.py and `radvio table` read (README, "Run folder and figures").
+// tools/plot_run.py and `radvio table` read (docs/metrics.md, "Run folder").
 //
 //   groundtruth.tum                                   TUM, the ground truth as recorded (the
 //                                                     simulator's groundtruth_rate_hz)

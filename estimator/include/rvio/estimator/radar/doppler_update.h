@@ -1,5 +1,6 @@
 // The tightly coupled radar update: one scalar iterated-EKF update per radar point (paper §III),
 // processed sequentially in cloud order, each gated against the state the previous points left.
+// Docs: docs/estimator.md ("Radar fusion").
 //
 //   residual  r(x) = h(x) − ṽ_r,  h = −μᵀ R_RB (v_B + (ω̄ − b_g) × p_BR_B)   (doppler_model.h)
 //   H         non-zero only on δv_B, δb_g and, when the radar block is in the state,
@@ -7,49 +8,29 @@
 //   noise     R = noise_variance (0.002 m²/s², σ ≈ 0.045 m/s, the TI IWR6843 value)
 //             + σ_μ² |v̂_R − (μᵀv̂_R) μ|²     (bearing noise, our addition; 0 when the resolution is 0)
 //             σ_μ² = sin²(angular_resolution) / (2 SNR)   (SNR linear, from the point's snr_db)
-//   The bearing term: h depends on the bearing, which the radar measures with an error of
-//   σ_μ ≈ resolution / √(2 SNR) (the angle estimate's Cramér–Rao scale); a bearing error δμ ⊥ μ
-//   moves h by −δμᵀ v_R, so its variance is σ_μ² times the squared velocity across the ray,
-//   evaluated at the prior (v̂_R). A weak point 29° resolution at 12 dB (σ_μ ≈ 0.086) errs by
-//   ≈ 0.3 m/s at 4 m/s crossing speed, a 20 dB point by 0.14: one variance for all points (the
-//   paper's) overweights the weak ones and underweights the strong ones. The harness sets
-//   angular_resolution_deg from the radar's stated resolution (radar.yaml). Measured on replays
-//   with the excitation gate (extrinsics_excitation.h): over 14 field crops radvio is lost in 1
-//   without the term (field2_short) and in none with it; forest1–4 mean APE 0.242 m either way.
+//             A bearing error δμ ⊥ μ moves h by −δμᵀ v_R: weak points weigh less where the radar
+//             moves across the ray (v̂_R: the prior's radar velocity).
 //   gate      ν² / S > chi2_gate (6.63, χ² 1 DoF at 99 %) rejects the point
 //   iterate   e_{i+1} = K_i (H_i e_i − r(x̂ ⊞ e_i)) until |e_{i+1} − e_i| < stop_norm (≤ 10 times)
 //
-// The iteration is the same as update/iekf_update.h but exploits the sparsity of H: only the
-// 12 entries h depends on are re-linearised, P Hᵀ is a gather of 12 columns and P⁺ = P − K S Kᵀ
-// a rank-1 downdate. Those 12 entries take each point's correction at once (the next point is
-// linearised there); every other entry (position, attitude, features: h does not depend on them)
-// and the covariance reset (Jr of the rotation corrections) take the scan's summed correction
-// once, which agrees with per-point application to first order in the (small) corrections.
+// Sparse: only the 12 entries h depends on are re-linearised and corrected per point (P Hᵀ is a
+// gather of 12 columns, P⁺ = P − K S Kᵀ a rank-1 downdate); every other entry and the covariance
+// reset take the scan's summed correction once (equal to per-point application to first order).
 //
-// Gate lock-out recovery (our addition, switchable): a per-point gate cannot tell "this point is
-// an outlier" from "the state is wrong" (e.g. a radar rotation prior 80° off with a confident
-// covariance). Then every point is gated, the filter runs on the IMU alone and diverges. So when
-// more than `recovery_gated_share` of the valid points fail the gate against the scan's prior
-// AND the REVE ego-velocity of the scan is well conditioned with more than that share of the
-// valid points as inliers (the scan agrees with itself, so the state is what is wrong), those
-// inliers are fused without the gate. gate_recovery = false is the paper's plain gate.
-// Aliasing guard: "the scan agrees with itself" is no evidence when the scan may be aliased. Radial
-// speeds beyond the radar's Doppler limit ±v_max wrap by 2 v_max (3.995 m/s for the IWR6843), and
-// the wrapped speeds of a sparse scan in a narrow cone fit one wrong ego-velocity well (at 11 m/s
-// in the field every point is wrapped). No point's radial speed exceeds the radar's speed |v_R|,
-// so the recovery runs only when the state bounds it below the limit:
+// Gate lock-out recovery (our addition, gate_recovery): when more than `recovery_gated_share` of
+// the valid points fail the gate but the scan's REVE ego-velocity is well conditioned with more
+// than that share as inliers, the state is what is wrong, and those inliers are fused ungated.
+// Aliasing guard: wrapped radial speeds (beyond ±v_max) can fit one wrong ego-velocity, so the
+// recovery runs only when the state bounds the radar speed below the limit:
 //   |v̂_R| + √chi2_gate σ ≤ max_unambiguous_speed_mps,  σ² = uᵀ P_vv u,  u = v̂_B,R / |v̂_B,R|
 // with v̂_R = R_RB (v_B + (ω̄ − b_g) × p_BR_B) the state's radar velocity (u its direction in B).
-// Above it the plain gate decides, as in the paper.
 //
-// Held extrinsics (hold_extrinsics, decided by extrinsics_excitation.h): h is taken at the
-// lever arm's and rotation's estimate as if they were known (their Jacobian blocks zeroed), and
-// they are Schmidt "consider" states of the update (K_c = 0), so a correlation left by earlier
+// Held extrinsics (hold_extrinsics, decided by extrinsics_excitation.h): their Jacobian blocks
+// are zeroed and they are Schmidt "consider" states (K_c = 0), so a correlation left by earlier
 // scans moves neither their mean nor their covariance block:
 //   P⁺ = P − (k̃ kᵀ + k k̃ᵀ − k̃ k̃ᵀ) / s,  k = P Hᵀ, k̃ = k with the extrinsic rows zeroed.
-// Zeroing the blocks (not only the gain) matters: a consider update with their uncertainty
-// correlates them with the velocity, and the next image update, which knows nothing of consider
-// states, then walks the rotation off through that correlation (15° in 30 s over grass).
+// Zeroing the blocks, not only the gain, keeps the next image update from moving them through a
+// correlation with the velocity.
 #pragma once
 
 #include <vector>

@@ -10,6 +10,7 @@
 // ω̄ is the raw gyro interpolated there. (RRxIO stamps its velocity at scan + 10 ms and averages
 // the gyro over the 20 ms after the scan; the mid-chirp time is the same instant for the TI
 // radar's 18.4 ms chirp, and it is what the Doppler refers to.)
+// Docs: docs/estimator.md ("Radar fusion").
 #pragma once
 
 #include <optional>
@@ -41,11 +42,8 @@ struct RadarFusionConfig {
   ExtrinsicsExcitationConfig extrinsics_excitation;
   bool voxel_depth_init = true;  ///< insert inliers in the voxel map, initialise feature depth
   /// A voxel-initialised feature's Var(ρ) = factor · ρ², its own key (not the fallback's).
-  /// RadVIO's value is its ROVIO base 0.5 times featureCovScaleFactor 1.0. Measured on replays of
-  /// forest1-4, indoor_dark1 and field1 (radvio mean APE m / RPE10 m / drift cm/m over forest1-4):
-  /// 4.0: 0.299 / 0.072 / 0.204; 1.0: 0.250 / 0.080 / 0.144; 0.5: 0.329 / 0.078 / 0.243;
-  /// 0.2: 0.268 / 0.079 / 0.178 (indoor_dark1 equal, field1 RPE 0.94 / 0.92 / 0.76 / 0.87): no
-  /// factor is better on all three, so the default stays the fallback's 4 ρ², the best RPE.
+  /// RadVIO's value is 0.5 (its ROVIO base 0.5 times featureCovScaleFactor 1.0); the default is
+  /// the fallback's 4 (docs/results/2026-12-15-voxel-depth-variance.md).
   double voxel_depth_inv_distance_var_factor = 4.0;
   VoxelMapConfig voxel_map;
   /// Prune the map only after the body moved this far since the last pruning: a pass over every

@@ -1,6 +1,6 @@
 // The vision front end in one include, and how the filter's image update uses it per frame.
 //
-//   pyramid.build(image.gray, 4);                                  // ImagePyramid, ~0.1 ms
+//   pyramid.build(image.gray, 4);                                  // ImagePyramid
 //   for each valid feature i (one IEKF update per feature, in slot order):
 //     predicted pixel c = pi(mu_i) and J_pix = d c / d delta-mu (2x2, PinholeCamera)
 //     in frame?        MultilevelPatch::fits(pyramid, c, 2, W_i)      else kNotInFrame

@@ -15,6 +15,7 @@
 //     max_points: 100             false_alarms_per_scan: 0    peak_grouping: true
 //     multipath_ghosts: false     ghost_loss_db: 10       multipath_triangles: false
 //     doppler_noise_std_mps: 0.1414213562373095
+// Docs: docs/simulation.md ("Radar").
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -68,9 +69,9 @@ struct RadarParams {
   /// estimator as its Doppler noise (variance σ²). Not used to simulate: the model's error comes
   /// from the Doppler bins and the bearing noise above. For this model: bearings on a 64-bin sine
   /// grid with σ_sin = sin 29° / √(2 SNR) (0.03–0.09 at 12–20 dB) make a point's radial speed err
-  /// by |v| σ_sin ≈ 0.1–0.3 m/s at 4 m/s, on top of the 0.133 m/s bins; σ = √0.02 (0.14 m/s)
-  /// cut forest1's rio APE from 6.5 to 1.7 m and radvio's drift from 1.11 to 0.64 cm/m against
-  /// the 0.045 m/s (0.002 m²/s²) of the paper's real sensor, the estimator's default.
+  /// by |v| σ_sin ≈ 0.1–0.3 m/s at 4 m/s, on top of the 0.133 m/s bins, so σ = √0.02 (0.14 m/s)
+  /// rather than the 0.045 m/s (0.002 m²/s²) of the paper's real sensor, the estimator's default
+  /// (docs/results/2026-12-15-doppler-noise.md).
   /// Empty: not stated (a recording whose radar.yaml lacks the key); the estimator's default.
   std::optional<double> doppler_noise_std_mps = 0.1414213562373095;  // √0.02: σ² == 0.02 exactly
 

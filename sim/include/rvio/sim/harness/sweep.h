@@ -57,7 +57,7 @@ std::string sweepName(const SweepSpec& spec);
 /// config::ConfigError if the base file itself is not a valid scenario.
 std::vector<SweepVariant> makeSweepVariants(const SweepSpec& spec);
 
-/// The sweeps the README documents, runnable by name (`radvio sweep --preset speed`).
+/// The sweeps of docs/sweeps-and-faults.md, runnable by name (`radvio sweep --preset speed`).
 struct SweepPreset {
   std::string name, description;
   SweepSpec spec;  ///< base_file relative to the source tree

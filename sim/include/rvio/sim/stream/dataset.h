@@ -26,7 +26,7 @@
 // imu0 is required; cam0, radar0 and the ground truth are optional (a folder that is there must be
 // complete). Numbers are written with 17 significant digits, so a replay reads back the very
 // doubles the live run produced. Every problem of a dataset is a DatasetError naming the file and
-// line.
+// line. Docs: docs/datasets.md.
 #pragma once
 
 #include <memory>
@@ -97,7 +97,7 @@ struct GroundTruthState {
 ///
 /// Images are 8-bit grayscale PNGs. `png_compression_level` 0 (the default) stores the pixels
 /// uncompressed inside the PNG: the folder is ~1.6x larger (noisy rendered frames barely
-/// compress) but replay decodes a 720x540 frame in ~0.02 ms instead of ~0.9 ms. Levels 1-12
+/// compress) but replay decodes a frame by a copy instead of inflating it. Levels 1-12
 /// (libdeflate's; 12 smallest) give the smaller folder. Any level is a standard PNG.
 class DatasetWriter : public MessageSink {
  public:
