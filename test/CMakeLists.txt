@@ -30,7 +30,10 @@ function(rvio_add_tests folder label)
       add_dependencies(${name} radvio)
     endif()
     set_property(GLOBAL APPEND PROPERTY RVIO_TEST_PROGRAMS ${name})
+    # NO_PRETTY_VALUES: a TEST_P case is named by its instantiation's name generator alone
+    # (Paper/ShortScenario.MeetsItsExpectedOutcome/forest1), without "# GetParam() = ...".
     gtest_discover_tests(${name}
+      NO_PRETTY_VALUES
       PROPERTIES LABELS ${label}
       DISCOVERY_TIMEOUT 60
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -23,6 +23,7 @@ TEST_P(PaperScenario, MeetsItsExpectedOutcome) {
 INSTANTIATE_TEST_SUITE_P(Paper, PaperScenario,
                          ::testing::Values("forest1", "forest2", "forest3", "forest4",
                                            "indoor_dark1", "indoor_dark2", "indoor_fog1",
-                                           "indoor_fog2", "field1", "field2"));
+                                           "indoor_fog2", "field1", "field2"),
+                         [](const auto& info) { return std::string(info.param); });
 
 }  // namespace
