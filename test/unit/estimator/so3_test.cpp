@@ -1,100 +1,110 @@
-// SO(3) and S² manifold identities, near 0 and near π, and the Jacobians of the helpers.
+// Tests for estimator/src/math/so3.cpp: the SO(3) identities at rotation angles from 0 to near π,
+// and the right Jacobian against central differences.
+#include "rvio/estimator/math/so3.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "rvio/estimator/math/bearing.h"
-#include "rvio/estimator/math/so3.h"
-#include "support/numeric_diff.h"
+#include "support/jacobian_check.h"
 
 using namespace rvio::estimator;
-using rvio::test::numericJacobian;
+using rvio::test::str;
 
 namespace {
 
-std::vector<Vec3> testRotations() {
-  std::vector<Vec3> out;
-  std::mt19937 rng(7);
-  std::normal_distribution<double> n(0.0, 1.0);
-  for (double angle : {0.0, 1e-9, 1e-6, 1e-3, 0.5, 2.0, M_PI - 1e-3, M_PI - 1e-7}) {
-    for (int k = 0; k < 3; ++k) {
-      Vec3 axis(n(rng), n(rng), n(rng));
-      out.push_back(angle * axis.normalized());
+struct Angle {
+  const char* name;
+  double rad;
+};
+
+const Angle kAngles[] = {{"Zero", 0.0},
+                         {"NanoRad", 1e-9},
+                         {"MicroRad", 1e-6},
+                         {"MilliRad", 1e-3},
+                         {"HalfRad", 0.5},
+                         {"TwoRad", 2.0},
+                         {"PiLessMilliRad", M_PI - 1e-3},
+                         {"PiLess1e7Rad", M_PI - 1e-7}};
+constexpr int kNumAngles = sizeof(kAngles) / sizeof(kAngles[0]);
+constexpr int kAxesPerAngle = 3;
+
+// kAxesPerAngle rotations of each angle about random axes (seeded), angle by angle.
+const std::vector<Vec3>& testRotations() {
+  static const std::vector<Vec3> out = [] {
+    std::vector<Vec3> v;
+    std::mt19937 rng(7);
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (const Angle& angle : kAngles) {
+      for (int k = 0; k < kAxesPerAngle; ++k) {
+        Vec3 axis(n(rng), n(rng), n(rng));
+        v.push_back(angle.rad * axis.normalized());
+      }
     }
-  }
+    return v;
+  }();
   return out;
+}
+
+// The rotations of one angle of kAngles, the parameter being its index.
+class So3AtAngle : public ::testing::TestWithParam<int> {
+ protected:
+  std::vector<Vec3> rotations() const {
+    const auto first = testRotations().begin() + GetParam() * kAxesPerAngle;
+    return {first, first + kAxesPerAngle};
+  }
+};
+
+std::string angleName(const ::testing::TestParamInfo<int>& info) {
+  return kAngles[info.param].name;
 }
 
 }  // namespace
 
-TEST(So3, ExpLogRoundTripNearZeroAndPi) {
-  for (const Vec3& theta : testRotations()) {
+TEST_P(So3AtAngle, ExpLogRoundTrip) {
+  for (const Vec3& theta : rotations()) {
     const Vec3 back = logQuat(expQuat(theta));
-    EXPECT_LT((back - theta).norm(), 1e-9 + 1e-9 * theta.norm()) << theta.transpose();
+    EXPECT_LT((back - theta).norm(), 1e-9 + 1e-9 * theta.norm()) << str(theta);
   }
 }
 
-TEST(So3, BoxPlusZeroAndBoxMinusInverse) {
-  std::mt19937 rng(3);
-  std::normal_distribution<double> n(0.0, 1.0);
-  for (const Vec3& base : testRotations()) {
+TEST_P(So3AtAngle, BoxPlusZeroAndBoxMinusInverse) {
+  for (const Vec3& base : rotations()) {
     const Quat q = expQuat(base);
     EXPECT_LT(logQuat((q * expQuat(Vec3::Zero())).conjugate() * q).norm(), 1e-12);
     for (const Vec3& d : testRotations()) {
       const Quat qd = q * expQuat(d);
       const Vec3 back = logQuat(q.conjugate() * qd);
-      EXPECT_LT((back - d).norm(), 1e-8) << "base " << base.transpose() << " d " << d.transpose();
+      EXPECT_LT((back - d).norm(), 1e-8) << "base " << str(base) << " d " << str(d);
     }
   }
 }
 
-TEST(So3, RightJacobianMatchesNumeric) {
-  for (const Vec3& theta : testRotations()) {
-    if (theta.norm() > 3.0) continue;  // Jr⁻¹ of Log is singular at π; Jr itself is fine below
+INSTANTIATE_TEST_SUITE_P(NearZeroAndPi, So3AtAngle, ::testing::Range(0, kNumAngles), angleName);
+
+// Jr⁻¹ of Log is singular at π; Jr itself is checked up to 2 rad (all but the last two angles).
+class So3RightJacobian : public So3AtAngle {};
+
+TEST_P(So3RightJacobian, MatchesNumeric) {
+  for (const Vec3& theta : rotations()) {
     const Mat3 jr = rightJacobian(theta);
-    auto f = [&](const Eigen::VectorXd& d) -> Eigen::VectorXd {
-      return logQuat(expQuat(theta).conjugate() * expQuat(theta + Vec3(d)));
-    };
-    const Eigen::MatrixXd num = numericJacobian(f, 3, 1e-6);
-    EXPECT_LT((num - jr).cwiseAbs().maxCoeff(), 1e-6) << theta.transpose();
-    EXPECT_LT((rightJacobianInverse(theta) * jr - Mat3::Identity()).norm(), 1e-8);
+    const Quat q = expQuat(theta);
+    EXPECT_JACOBIAN_NEAR(
+        "Jr at " + str(theta),
+        jr,
+        [&](const Vec3& t) -> Vec3 { return logQuat(q.conjugate() * expQuat(t)); },
+        theta,
+        1e-6);
+    EXPECT_LT((rightJacobianInverse(theta) * jr - Mat3::Identity()).norm(), 1e-8) << str(theta);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(UpToTwoRad,
+                         So3RightJacobian,
+                         ::testing::Range(0, kNumAngles - 2),
+                         angleName);
 
 TEST(So3, SkewIsCrossProduct) {
   const Vec3 a(1, -2, 3), b(0.5, 4, -1);
   EXPECT_LT((skew(a) * b - a.cross(b)).norm(), 1e-15);
-}
-
-TEST(S2, BoxPlusZeroAndBoxMinusInverse) {
-  std::mt19937 rng(11);
-  std::normal_distribution<double> n(0.0, 1.0);
-  for (int k = 0; k < 30; ++k) {
-    const Bearing mu = Bearing::fromVector(Vec3(n(rng), n(rng), n(rng)));
-    EXPECT_LT((mu.boxPlus(Vec2::Zero()).vector() - mu.vector()).norm(), 1e-14);
-    for (double mag : {0.0, 1e-9, 1e-5, 0.3, 2.0, M_PI - 1e-3}) {
-      const Vec2 d = mag * Vec2(n(rng), n(rng)).normalized();
-      const Vec2 back = mu.boxPlus(d).boxMinus(mu);
-      EXPECT_LT((back - d).norm(), 1e-7) << "mag " << mag;
-      EXPECT_NEAR(mu.boxPlus(d).vector().norm(), 1.0, 1e-12);
-    }
-  }
-}
-
-TEST(S2, FromVectorHandlesPolesAndTangentBasisIsOrthonormal) {
-  for (const Vec3& v : {Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(1e-12, 0, -1), Vec3(1, 2, 3)}) {
-    const Bearing b = Bearing::fromVector(v);
-    EXPECT_LT((b.vector() - v.normalized()).norm(), 1e-9) << v.transpose();
-    const Mat32 n = b.tangentBasis();
-    EXPECT_LT((n.transpose() * n - Eigen::Matrix2d::Identity()).norm(), 1e-12);
-    EXPECT_LT((n.transpose() * b.vector()).norm(), 1e-12);
-  }
-}
-
-TEST(S2, DerivativeMatchesNumeric) {
-  const Bearing mu = Bearing::fromVector(Vec3(0.3, -0.2, 0.9));
-  auto f = [&](const Eigen::VectorXd& d) -> Eigen::VectorXd {
-    return mu.boxPlus(Vec2(d)).vector();
-  };
-  EXPECT_LT((numericJacobian(f, 2) - mu.derivative()).cwiseAbs().maxCoeff(), 1e-8);
 }
