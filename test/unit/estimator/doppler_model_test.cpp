@@ -1,13 +1,14 @@
-// The Doppler model: value against the convention, the four Jacobian blocks against central
-// differences at random states and the pre-filter in radians.
+// Tests for estimator/src/radar/doppler_model.cpp: the value against the convention, the four
+// Jacobian blocks against central differences at random states and the pre-filter in radians.
 #include "rvio/estimator/radar/doppler_model.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "rvio/estimator/math/so3.h"
 #include "rvio/core/random.h"
+#include "rvio/estimator/math/so3.h"
+#include "support/jacobian_check.h"
 
 namespace rvio::estimator::radar {
 namespace {
@@ -29,18 +30,22 @@ DopplerModelInput randomInput(const rvio::RandomStream& rng, uint64_t k) {
   return x;
 }
 
-// Central difference of h along one direction of one block, with `apply` perturbing a copy.
-template <class Apply>
-Eigen::RowVector3d numericBlock(const Vector3d& mu, const DopplerModelInput& x, Apply apply) {
-  constexpr double kStep = 1e-6;
-  Eigen::RowVector3d J;
-  for (int i = 0; i < 3; ++i) {
-    DopplerModelInput plus = x, minus = x;
-    apply(plus, kStep * Vector3d::Unit(i));
-    apply(minus, -kStep * Vector3d::Unit(i));
-    J(i) = (predictRadialSpeed(mu, plus) - predictRadialSpeed(mu, minus)) / (2.0 * kStep);
-  }
-  return J;
+// The ⊞ of each block of the input (a copy perturbed); the rotation on the right, as documented.
+DopplerModelInput plusVelocity(DopplerModelInput s, const Eigen::VectorXd& d) {
+  s.v_B += d;
+  return s;
+}
+DopplerModelInput plusGyroBias(DopplerModelInput s, const Eigen::VectorXd& d) {
+  s.b_g += d;
+  return s;
+}
+DopplerModelInput plusLeverArm(DopplerModelInput s, const Eigen::VectorXd& d) {
+  s.p_BR_B += d;
+  return s;
+}
+DopplerModelInput plusRotation(DopplerModelInput s, const Eigen::VectorXd& d) {
+  s.q_BR = s.q_BR * expQuat(d);
+  return s;
 }
 
 TEST(DopplerModel, ValueFollowsTheRadialSpeedConvention) {
@@ -69,19 +74,12 @@ TEST(DopplerModel, AllFourJacobianBlocksMatchCentralDifferences) {
     DopplerJacobians J;
     predictRadialSpeed(mu, x, &J);
 
-    const auto dv =
-        numericBlock(mu, x, [](DopplerModelInput& s, const Vector3d& d) { s.v_B += d; });
-    const auto dbg =
-        numericBlock(mu, x, [](DopplerModelInput& s, const Vector3d& d) { s.b_g += d; });
-    const auto dp =
-        numericBlock(mu, x, [](DopplerModelInput& s, const Vector3d& d) { s.p_BR_B += d; });
-    const auto dth = numericBlock(
-        mu, x, [](DopplerModelInput& s, const Vector3d& d) { s.q_BR = s.q_BR * expQuat(d); });
-
-    ASSERT_LT((J.d_v_B - dv).cwiseAbs().maxCoeff(), kTol) << "velocity block, state " << k;
-    ASSERT_LT((J.d_b_g - dbg).cwiseAbs().maxCoeff(), kTol) << "gyro-bias block, state " << k;
-    ASSERT_LT((J.d_p_BR_B - dp).cwiseAbs().maxCoeff(), kTol) << "lever-arm block, state " << k;
-    ASSERT_LT((J.d_theta_BR - dth).cwiseAbs().maxCoeff(), kTol) << "rotation block, state " << k;
+    const auto h = [&](const DopplerModelInput& s) { return predictRadialSpeed(mu, s); };
+    const std::string state = ", state " + std::to_string(k);
+    ASSERT_MANIFOLD_JACOBIAN_NEAR("velocity block" + state, J.d_v_B, h, x, plusVelocity, kTol);
+    ASSERT_MANIFOLD_JACOBIAN_NEAR("gyro-bias block" + state, J.d_b_g, h, x, plusGyroBias, kTol);
+    ASSERT_MANIFOLD_JACOBIAN_NEAR("lever-arm block" + state, J.d_p_BR_B, h, x, plusLeverArm, kTol);
+    ASSERT_MANIFOLD_JACOBIAN_NEAR("rotation block" + state, J.d_theta_BR, h, x, plusRotation, kTol);
   }
 }
 
@@ -92,8 +90,14 @@ TEST(DopplerModel, LeftPerturbationWouldGiveADifferentRotationBlock) {
   const Vector3d mu = randomVector(rng, 99, 1.0).normalized();
   DopplerJacobians J;
   predictRadialSpeed(mu, x, &J);
-  const auto left = numericBlock(
-      mu, x, [](DopplerModelInput& s, const Vector3d& d) { s.q_BR = expQuat(d) * s.q_BR; });
+  const Eigen::MatrixXd left = test::centralDifferences(
+      [&](const DopplerModelInput& s) { return predictRadialSpeed(mu, s); },
+      x,
+      [](DopplerModelInput s, const Eigen::VectorXd& d) {
+        s.q_BR = expQuat(d) * s.q_BR;
+        return s;
+      },
+      3);
   EXPECT_GT((J.d_theta_BR - left).norm(), 1e-3);
 }
 

@@ -1,11 +1,13 @@
-// Pinhole projection: Jacobians against central differences, unproject/project round trip.
+// Tests for estimator/src/camera/pinhole_camera.cpp: the projection's Jacobians against central
+// differences, the unproject/project round trip.
+#include "rvio/estimator/camera/pinhole_camera.h"
+
 #include <gtest/gtest.h>
 
-#include "rvio/estimator/camera/pinhole_camera.h"
-#include "support/numeric_diff.h"
+#include "support/jacobian_check.h"
 
 using namespace rvio::estimator;
-using rvio::test::numericJacobian;
+using rvio::test::str;
 
 namespace {
 PinholeCamera testCamera() {
@@ -25,10 +27,8 @@ TEST(PinholeCamera, ProjectionJacobianMatchesNumeric) {
   for (const Vec3& p : {Vec3(0.3, -0.2, 2.0), Vec3(-1.0, 0.5, 1.5), Vec3(0, 0, 0.2)}) {
     Mat23 j;
     ASSERT_TRUE(cam.project(p, &j));
-    auto f = [&](const Eigen::VectorXd& d) -> Eigen::VectorXd {
-      return *cam.project(p + Vec3(d));
-    };
-    EXPECT_LT((numericJacobian(f, 3) - j).cwiseAbs().maxCoeff(), 1e-5) << p.transpose();
+    EXPECT_JACOBIAN_NEAR(
+        "projection at " + str(p), j, [&](const Vec3& q) { return *cam.project(q); }, p, 1e-5);
   }
 }
 
@@ -37,10 +37,13 @@ TEST(PinholeCamera, BearingJacobianMatchesNumeric) {
   const Bearing mu = Bearing::fromVector(Vec3(0.2, 0.1, 1.0));
   Eigen::Matrix2d j;
   ASSERT_TRUE(cam.projectBearing(mu, &j));
-  auto f = [&](const Eigen::VectorXd& d) -> Eigen::VectorXd {
-    return *cam.projectBearing(mu.boxPlus(Vec2(d)));
-  };
-  EXPECT_LT((numericJacobian(f, 2) - j).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_MANIFOLD_JACOBIAN_NEAR(
+      "bearing projection",
+      j,
+      [&](const Bearing& b) { return *cam.projectBearing(b); },
+      mu,
+      [](const Bearing& b, const Eigen::VectorXd& d) { return b.boxPlus(Vec2(d)); },
+      1e-4);
 }
 
 TEST(PinholeCamera, UnprojectIsInverseAndBehindIsRejected) {
