@@ -43,7 +43,9 @@ Eigen::MatrixXd centralDifferences(
     const Eigen::VectorXd minus = detail::asVector(f(boxplus(x0, d)));
     d(k) = 0.0;
     if (k == 0) j.resize(plus.size(), directions);
-    j.col(k) = (plus - minus) / (2.0 * h);
+    // entry by entry: GCC 12 warns (-Warray-bounds, a false positive) on Eigen's packet loads
+    // of the one-entry vectors of a scalar f once inlined here
+    for (Eigen::Index r = 0; r < plus.size(); ++r) j(r, k) = (plus(r) - minus(r)) / (2.0 * h);
   }
   return j;
 }

@@ -13,7 +13,7 @@
 #include "rvio/estimator/radar/extrinsics_excitation.h"
 #include "rvio/estimator/update/iekf_update.h"
 #include "support/filter_fixtures.h"
-#include "support/numeric_diff.h"
+#include "support/matrix_near.h"
 
 namespace rvio::estimator::radar {
 namespace {
@@ -150,7 +150,7 @@ TEST(DopplerExtrinsicsGate, NarrowScanEqualsTheIekfWithTheExtrinsicBlocksZeroed)
   ASSERT_EQ(stats.accepted, m);
   // sequential per-point and stacked updates agree up to the per-point relinearisation
   EXPECT_LT(x.boxMinus(generic).norm(), 1e-4);
-  EXPECT_LT(test::maxAbsDiff(x.P, generic.P), 1e-6);
+  EXPECT_MATRIX_NEAR("P", x.P, generic.P, 1e-6);
   EXPECT_LT(x.radar.q_BS.angularDistance(before.radar.q_BS), 1e-15);  // Exp(0): rounding only
   EXPECT_EQ(x.radar.p_BS_B, before.radar.p_BS_B);
   EXPECT_LT((x.nav.v_B - truth.nav.v_B).norm(), (before.nav.v_B - truth.nav.v_B).norm());
@@ -168,7 +168,8 @@ TEST(DopplerExtrinsicsGate, HeldExtrinsicsStayPutEvenWhenCorrelatedAndPStaysPosi
   const int c0 = x.layout.radarPos();
   EXPECT_LT(x.radar.q_BS.angularDistance(before.radar.q_BS), 1e-15);
   EXPECT_EQ(x.radar.p_BS_B, before.radar.p_BS_B);
-  EXPECT_LT(test::maxAbsDiff(x.P.block(c0, c0, 6, 6), before.P.block(c0, c0, 6, 6)), 1e-15);
+  EXPECT_MATRIX_NEAR(
+      "P of the extrinsics", x.P.block(c0, c0, 6, 6), before.P.block(c0, c0, 6, 6), 1e-15);
   EXPECT_GT(minEigenvalue(x.P), -1e-12);
   const auto velocityTrace = [](const FilterState& s) {
     return s.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel).trace();
@@ -213,7 +214,8 @@ TEST(DopplerExtrinsicsGate, HeldUpdateGivesTheOtherStatesTheKalmanUpdateOfTheZer
   ASSERT_EQ(stats.accepted, 1);
   EXPECT_LT((x.nav.v_B - generic.nav.v_B).norm(), 1e-12);
   EXPECT_LT((x.nav.gyr_bias - generic.nav.gyr_bias).norm(), 1e-12);
-  EXPECT_LT(test::maxAbsDiff(x.P.topLeftCorner(c0, c0), generic.P.topLeftCorner(c0, c0)), 1e-12);
+  EXPECT_MATRIX_NEAR(
+      "P of the other states", x.P.topLeftCorner(c0, c0), generic.P.topLeftCorner(c0, c0), 1e-12);
 }
 
 TEST(DopplerExtrinsicsGate, UnheldScanUpdatesTheRotation) {

@@ -1,6 +1,6 @@
-// The per-point Doppler IEKF update on the filter state: whole-state numerical Jacobian, agreement
-// with the generic IEKF, zero innovation on a noise-free scan, gating of outliers and the
-// information a one- or two-point scan still gives.
+// Tests for estimator/src/radar/doppler_update.cpp, the per-point Doppler IEKF update on the filter
+// state: whole-state numerical Jacobian, agreement with the generic IEKF, zero innovation on a
+// noise-free scan, gating of outliers and the information a one- or two-point scan still gives.
 #include "rvio/estimator/radar/doppler_update.h"
 
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include "rvio/estimator/math/so3.h"
 #include "rvio/estimator/update/iekf_update.h"
 #include "support/filter_fixtures.h"
-#include "support/numeric_diff.h"
+#include "support/jacobian_check.h"
 
 namespace rvio::estimator::radar {
 namespace {
@@ -38,30 +38,36 @@ std::vector<Vec3> fieldOfViewPoints(int n) {
   return out;
 }
 
-TEST(DopplerUpdate, JacobianRowMatchesNumericalDerivativeOverTheWholeState) {
-  for (bool radar_block : {true, false}) {
-    for (unsigned seed = 1; seed <= 20; ++seed) {
-      const FilterState x = test::randomState(4, radar_block, seed);
-      SensorExtrinsics fixed;
-      fixed.q_BS = expQuat(Vec3(0.1, -0.4, 0.3));
-      fixed.p_BS_B = Vec3(0.05, 0.1, -0.02);
-      const Vec3 mu = Vec3(1.0, 0.3 * seed / 20.0, -0.2).normalized();
-      const Vec3 omega(0.4, -0.7, 1.1);
-      Eigen::RowVectorXd H;
-      dopplerResidual(x, fixed, mu, 0.7, omega, &H);
-      const Eigen::MatrixXd numeric = test::numericJacobian(
-          [&](const Eigen::VectorXd& d) {
-            Eigen::VectorXd r(1);
-            r(0) = dopplerResidual(x.boxPlus(d), fixed, mu, 0.7, omega);
-            return r;
-          },
-          x.layout.dim());
-      ASSERT_LT(test::maxAbsDiff(H, numeric), 1e-7)
-          << "radar block " << radar_block << " seed " << seed << "\nH       " << H << "\nnumeric "
-          << numeric;
-    }
+// With the radar extrinsics in the state (their columns of H) or fixed (given apart).
+class DopplerUpdateRadarBlock : public ::testing::TestWithParam<bool> {};
+
+TEST_P(DopplerUpdateRadarBlock, JacobianRowMatchesNumericalDerivativeOverTheWholeState) {
+  const bool radar_block = GetParam();
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const FilterState x = test::randomState(4, radar_block, seed);
+    SensorExtrinsics fixed;
+    fixed.q_BS = expQuat(Vec3(0.1, -0.4, 0.3));
+    fixed.p_BS_B = Vec3(0.05, 0.1, -0.02);
+    const Vec3 mu = Vec3(1.0, 0.3 * seed / 20.0, -0.2).normalized();
+    const Vec3 omega(0.4, -0.7, 1.1);
+    Eigen::RowVectorXd H;
+    dopplerResidual(x, fixed, mu, 0.7, omega, &H);
+    ASSERT_MANIFOLD_JACOBIAN_NEAR(
+        "H, seed " + std::to_string(seed),
+        H,
+        [&](const FilterState& s) { return dopplerResidual(s, fixed, mu, 0.7, omega); },
+        x,
+        [](const FilterState& s, const Eigen::VectorXd& d) { return s.boxPlus(d); },
+        1e-7);
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Extrinsics,
+                         DopplerUpdateRadarBlock,
+                         ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? "InTheState" : "Fixed";
+                         });
 
 TEST(DopplerUpdate, OnePointAgreesWithTheGenericIekf) {
   FilterState x = test::randomState(3, true, 5);
@@ -94,7 +100,7 @@ TEST(DopplerUpdate, OnePointAgreesWithTheGenericIekf) {
   const DopplerScanStats stats = updateDopplerScan(x, scan, omega, unused, config);
   ASSERT_EQ(stats.accepted, 1);
   EXPECT_LT(x.boxMinus(generic).norm(), 1e-9);
-  EXPECT_LT(test::maxAbsDiff(x.P, generic.P), 1e-9);
+  EXPECT_MATRIX_NEAR("P", x.P, generic.P, 1e-9);
 }
 
 TEST(DopplerUpdate, NoiseFreeScanGivesZeroInnovationAndLeavesTheTruthAlone) {
