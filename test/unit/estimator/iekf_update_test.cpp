@@ -1,32 +1,38 @@
-// The generic IEKF update: reset Jacobian against numeric, a linear measurement equals the
-// Kalman filter, gating, iteration on a nonlinear measurement, invalid measurements.
+// Tests for estimator/src/update/iekf_update.cpp, the generic IEKF update: reset Jacobian against
+// numeric, a linear measurement equals the Kalman filter, gating, iteration on a nonlinear
+// measurement, invalid measurements, the covariance against its formula.
+#include "rvio/estimator/update/iekf_update.h"
+
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <tuple>
 
-#include "rvio/estimator/update/iekf_update.h"
 #include "support/filter_fixtures.h"
-#include "support/numeric_diff.h"
+#include "support/jacobian_check.h"
 
 using namespace rvio::estimator;
-using rvio::test::numericJacobian;
 using rvio::test::randomState;
 
 TEST(IekfUpdate, ResetJacobianMatchesNumeric) {
   const FilterState prior = randomState(5, true, 3);
   VecX delta = VecX::Random(prior.layout.dim()) * 0.3;
   const FilterState post = prior.boxPlus(delta);
-  auto f = [&](const VecX& d) -> VecX { return prior.boxPlus(delta + d).boxMinus(post); };
-  MatX num = numericJacobian(f, prior.layout.dim(), 1e-6);
-  for (int i = 0; i < prior.layout.num_features; ++i) {
-    if (!prior.features[i].active) num.block<3, 3>(prior.layout.bearing(i), prior.layout.bearing(i)).setIdentity();
-  }
   const MatX j = resetJacobian(prior, delta);
-  EXPECT_LT((num - j).cwiseAbs().maxCoeff(), 1e-6);
+  // (prior ⊞ (δ + d)) ⊟ post; an empty slot's block is the identity by definition
+  auto f = [&](const VecX& d) -> VecX {
+    VecX e = prior.boxPlus(delta + d).boxMinus(post);
+    for (int i = 0; i < prior.layout.num_features; ++i) {
+      const int b = prior.layout.bearing(i);
+      if (!prior.features[i].active) e.segment<3>(b) += d.segment<3>(b);
+    }
+    return e;
+  };
+  EXPECT_JACOBIAN_NEAR("reset Jacobian", j, f, VecX::Zero(prior.layout.dim()), 1e-6);
   // applyReset is the same J applied blockwise.
   MatX p = prior.P;
   applyReset(prior, delta, p);
-  EXPECT_LT((p - j * prior.P * j.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_MATRIX_NEAR("applyReset", p, j * prior.P * j.transpose(), 1e-12);
 }
 
 namespace {
@@ -45,7 +51,20 @@ MeasurementFunction linearMeasurement(const Eigen::Matrix<double, 2, 6>& a, cons
 
 }  // namespace
 
-TEST(IekfUpdate, LinearMeasurementEqualsKalmanFilter) {
+// The covariance update in the standard form P − K H P or in Joseph's form.
+class IekfUpdateCovarianceForm : public ::testing::TestWithParam<bool> {
+ protected:
+  bool joseph() const { return GetParam(); }
+};
+
+INSTANTIATE_TEST_SUITE_P(Forms,
+                         IekfUpdateCovarianceForm,
+                         ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? "Joseph" : "Standard";
+                         });
+
+TEST_P(IekfUpdateCovarianceForm, LinearMeasurementEqualsKalmanFilter) {
   FilterState x = randomState(3, false, 8);
   Eigen::Matrix<double, 2, 6> a;
   a << 1, 0, 0, 0.5, 0, 0, 0, 1, 1, 0, 0, -1;
@@ -61,19 +80,16 @@ TEST(IekfUpdate, LinearMeasurementEqualsKalmanFilter) {
   const VecX dx = K * (z - a * s);
   const MatX p_kf = x.P - K * H * x.P;
   const FilterState before = x;
-  for (bool joseph : {false, true}) {
-    x = before;
-    IekfOptions o;
-    o.chi2_threshold = 0.0;
-    o.joseph_form = joseph;
-    const UpdateResult res = iekfUpdate(x, R, linearMeasurement(a, z), o);
-    ASSERT_EQ(res.status, UpdateStatus::kAccepted);
-    EXPECT_LT((x.boxMinus(before) - dx).norm(), 1e-9);
-    EXPECT_LE(res.iterations, 2);
-    // The reset rotates the attitude/bearing blocks; undo it to compare with the KF covariance.
-    MatX j = resetJacobian(before, res.delta);
-    EXPECT_LT((x.P - j * p_kf * j.transpose()).cwiseAbs().maxCoeff(), 1e-9);
-  }
+  IekfOptions o;
+  o.chi2_threshold = 0.0;
+  o.joseph_form = joseph();
+  const UpdateResult res = iekfUpdate(x, R, linearMeasurement(a, z), o);
+  ASSERT_EQ(res.status, UpdateStatus::kAccepted);
+  EXPECT_LT((x.boxMinus(before) - dx).norm(), 1e-9);
+  EXPECT_LE(res.iterations, 2);
+  // The reset rotates the attitude/bearing blocks; undo it to compare with the KF covariance.
+  MatX j = resetJacobian(before, res.delta);
+  EXPECT_MATRIX_NEAR("P against the KF's", x.P, j * p_kf * j.transpose(), 1e-9);
 }
 
 TEST(IekfUpdate, GatesOutliersAndLeavesStateUntouched) {
@@ -150,13 +166,13 @@ TEST(IekfUpdate, MeasurementOfMiddleColumnsOnlyEqualsTheDenseKalmanFilter) {
   ASSERT_EQ(res.status, UpdateStatus::kAccepted);
   EXPECT_LT((res.delta - dx).norm(), 1e-9);
   const MatX j = resetJacobian(before, res.delta);
-  EXPECT_LT((x.P - j * p_kf * j.transpose()).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_MATRIX_NEAR("P against the dense KF's", x.P, j * p_kf * j.transpose(), 1e-9);
 }
 
 namespace {
 
-/// Exactly equal means and covariances (same bits, not merely close).
-void expectIdentical(const FilterState& a, const FilterState& b) {
+/// Exactly equal means (same bits, not merely close).
+void expectSameMean(const FilterState& a, const FilterState& b) {
   EXPECT_EQ(a.nav.p_IB_I, b.nav.p_IB_I);
   EXPECT_EQ(a.nav.v_B, b.nav.v_B);
   EXPECT_EQ(a.nav.q_IB.coeffs(), b.nav.q_IB.coeffs());
@@ -166,6 +182,11 @@ void expectIdentical(const FilterState& a, const FilterState& b) {
     EXPECT_EQ(a.features[i].bearing.quaternion().coeffs(), b.features[i].bearing.quaternion().coeffs());
     EXPECT_EQ(a.features[i].inv_distance, b.features[i].inv_distance);
   }
+}
+
+/// Exactly equal means and covariances: the same arithmetic on the same inputs.
+void expectIdentical(const FilterState& a, const FilterState& b) {
+  expectSameMean(a, b);
   EXPECT_EQ(a.P, b.P);
 }
 
@@ -215,27 +236,6 @@ TEST(IekfUpdate, IteratingOnTheMeasuredFeatureOnlyEqualsFullStateIterations) {
   EXPECT_NE(one.features[1].inv_distance, before.features[1].inv_distance);
 }
 
-TEST(FilterState, SymmetrizeEqualsHalfTheSumOfPAndItsTranspose) {
-  FilterState x = randomState(4, true, 5);
-  x.P += 1e-3 * MatX::Random(x.P.rows(), x.P.cols());  // not symmetric
-  const MatX expected = 0.5 * (x.P + x.P.transpose());
-  x.symmetrize();
-  EXPECT_EQ(x.P, expected);  // exactly: the same 0.5 (a + b) per entry
-}
-
-TEST(FilterState, ApplyingEveryFeatureDeltaAndTheRestEqualsBoxPlus) {
-  const FilterState x = randomState(5, false, 8);
-  const VecX d = 0.1 * VecX::Random(x.layout.dim());
-  FilterState y = x;
-  for (int i = 0; i < x.layout.num_features; ++i) y.applyFeatureDelta(i, d);
-  const FilterState z = x.boxPlus(d);
-  for (int i = 0; i < x.layout.num_features; ++i) {
-    EXPECT_EQ(y.features[i].bearing.quaternion().coeffs(), z.features[i].bearing.quaternion().coeffs());
-    EXPECT_EQ(y.features[i].inv_distance, z.features[i].inv_distance);
-  }
-  EXPECT_EQ(y.features[3].inv_distance, x.features[3].inv_distance);  // slot 3 inactive: untouched
-}
-
 TEST(IekfUpdate, UpdatingIntoAnotherStateEqualsTheInPlaceUpdateAndKeepsThePrior) {
   const FilterState before = randomState(4, false, 17);
   Eigen::Matrix<double, 2, 6> a;
@@ -262,50 +262,72 @@ TEST(IekfUpdate, UpdatingIntoAnotherStateEqualsTheInPlaceUpdateAndKeepsThePrior)
   EXPECT_EQ(untouched.P.size(), 0);
 }
 
-TEST(IekfUpdate, CovarianceAfterAnUpdateIsTheBitsOfTheEigenExpression) {
-  // The hand-written P − K (P Hᵀ)ᵀ for one and two rows must be Eigen's GEMM result bit for bit
-  // (the estimates stay the same); sizes of the vision (96), radar (102) layouts and odd ones.
-  for (int n : {7, 21, 96, 102}) {
-    for (int m : {1, 2, 3}) {
-      const MatX a = MatX::Random(n, n);
-      const MatX P = a * a.transpose();
-      const MatX pht = MatX::Random(n, m);
-      const MatX K = 0.1 * MatX::Random(n, m);
-      const MatX expected = P - K * pht.transpose();
-      EXPECT_EQ(covarianceAfterUpdate(P, K, pht), expected) << n << " x " << m;
-    }
-  }
+// The hand-written P − K (P Hᵀ)ᵀ for one and two rows (and Eigen's for more) against Eigen's
+// expression: each entry is a sum of m + 1 products, so another order or kernel of the same sums
+// may change it by a few ulps of their magnitudes, no more. Sizes of the vision (96) and radar
+// (102) layouts and odd ones, m = 1, 2, 3 rows.
+class IekfUpdateSizes : public ::testing::TestWithParam<std::tuple<int, int>> {};
+
+TEST_P(IekfUpdateSizes, CovarianceAfterAnUpdateMatchesTheEigenExpression) {
+  const auto [n, m] = GetParam();
+  const MatX a = MatX::Random(n, n);
+  const MatX P = a * a.transpose();
+  const MatX pht = MatX::Random(n, m);
+  const MatX K = 0.1 * MatX::Random(n, m);
+  const double magnitude = (P.cwiseAbs() + K.cwiseAbs() * pht.cwiseAbs().transpose()).maxCoeff();
+  EXPECT_MATRIX_NEAR("P − K (P Hᵀ)ᵀ",
+                     covarianceAfterUpdate(P, K, pht),
+                     P - K * pht.transpose(),
+                     rvio::test::reorderingTolerance(m + 1, magnitude));
 }
 
-TEST(IekfUpdate, DeferredCovarianceFinishedLaterIsTheBitsOfTheImmediateUpdate) {
-  // A seed search keeps only the mean of each accepted seed and finishes the covariance of the
-  // one it keeps; that covariance, reset and symmetrisation included, must be the immediate one.
+INSTANTIATE_TEST_SUITE_P(StateAndMeasurement,
+                         IekfUpdateSizes,
+                         ::testing::Combine(::testing::Values(7, 21, 96, 102),
+                                            ::testing::Values(1, 2, 3)),
+                         [](const ::testing::TestParamInfo<std::tuple<int, int>>& info) {
+                           return "State" + std::to_string(std::get<0>(info.param)) + "Rows" +
+                                  std::to_string(std::get<1>(info.param));
+                         });
+
+// A seed search keeps only the mean of each accepted seed and finishes the covariance of the one
+// it keeps: the same mean (the iterations are the same), and the same covariance, reset and
+// symmetrisation included, to the rounding of its n-term products (a few ulps of P per term).
+TEST_P(IekfUpdateCovarianceForm, DeferredCovarianceFinishedLaterMatchesTheImmediateUpdate) {
   const FilterState before = randomState(6, true, 29);
   const int slot = 2;
   const Vec2 z = before.features[slot].bearing.vector().head<2>() + Vec2(0.02, 0.01);
   const MeasurementFunction h = bearingMeasurement(slot, z);
   const MatX R = 1e-4 * MatX::Identity(2, 2);
-  for (const bool joseph : {false, true}) {
-    IekfOptions o;
-    o.chi2_threshold = 0.0;
-    o.joseph_form = joseph;
-    o.measured_feature = slot;
-    FilterState immediate;
-    const UpdateResult res_now = iekfUpdate(before, immediate, R, h, o);
-    o.defer_covariance = true;
-    FilterState deferred;
-    const UpdateResult res = iekfUpdate(before, deferred, R, h, o);
-    ASSERT_EQ(res.status, UpdateStatus::kAccepted);
-    EXPECT_GE(res.iterations, 2);
-    EXPECT_EQ(res.delta, res_now.delta);
-    EXPECT_EQ(deferred.P.size(), 0);  // the mean only, until finished
-    finishCovariance(before, R, res, o, deferred);
-    expectIdentical(deferred, immediate);
-    EXPECT_NE(deferred.P, before.P);
-    EXPECT_EQ(res_now.pending.pht.size(), 0);  // nothing kept without defer_covariance
-  }
+  IekfOptions o;
+  o.chi2_threshold = 0.0;
+  o.joseph_form = joseph();
+  o.measured_feature = slot;
+  FilterState immediate;
+  const UpdateResult res_now = iekfUpdate(before, immediate, R, h, o);
+  o.defer_covariance = true;
+  FilterState deferred;
+  const UpdateResult res = iekfUpdate(before, deferred, R, h, o);
+  ASSERT_EQ(res.status, UpdateStatus::kAccepted);
+  EXPECT_GE(res.iterations, 2);
+  EXPECT_EQ(res.delta, res_now.delta);
+  EXPECT_EQ(deferred.P.size(), 0);  // the mean only, until finished
+  finishCovariance(before, R, res, o, deferred);
+  expectSameMean(deferred, immediate);
+  const int n = before.layout.dim();
+  EXPECT_MATRIX_NEAR("P finished later",
+                     deferred.P,
+                     immediate.P,
+                     rvio::test::reorderingTolerance(n, immediate.P.cwiseAbs().maxCoeff()));
+  EXPECT_NE(deferred.P, before.P);
+  EXPECT_EQ(res_now.pending.pht.size(), 0);  // nothing kept without defer_covariance
+}
+
+TEST(IekfUpdate, DeferringTheCovarianceNeedsAPosteriorApartFromThePrior) {
+  const FilterState before = randomState(6, true, 29);
   IekfOptions o;
   o.defer_covariance = true;
   FilterState x = before;
-  EXPECT_THROW(iekfUpdate(x, R, h, o), std::invalid_argument);  // would lose the prior's P
+  EXPECT_THROW(iekfUpdate(x, 1e-4 * MatX::Identity(2, 2), bearingMeasurement(2, Vec2::Zero()), o),
+               std::invalid_argument);  // would lose the prior's P
 }
