@@ -1,16 +1,17 @@
-// The photometric image update: its Jacobian w.r.t. the feature bearing against central
-// differences, and a rendered scene with known motion tracked with bounded error.
+// Tests for estimator/src/update/image_update.cpp, the photometric image update: its Jacobian
+// w.r.t. the feature bearing against central differences, and a rendered scene with known motion
+// tracked with bounded error by the estimator.
+#include "rvio/estimator/update/image_update.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "rvio/estimator/estimator.h"
-#include "rvio/estimator/update/image_update.h"
-#include "support/numeric_diff.h"
+#include "support/jacobian_check.h"
 #include "support/synthetic_scene.h"
 
 using namespace rvio::estimator;
-using rvio::test::numericJacobian;
 
 namespace {
 
@@ -55,19 +56,27 @@ TEST(ImageUpdate, PhotometricJacobianMatchesNumericDerivativeOfInnovation) {
     // Only the two bearing entries of the feature's own slot are non-zero.
     EXPECT_EQ((H.leftCols(b).cwiseAbs().sum() + H.rightCols(H.cols() - b - 2).cwiseAbs().sum()),
               0.0);
-    auto f = [&](const VecX& d) -> VecX {
+    // the residual with the feature's bearing set to mu
+    auto residual = [&](const Bearing& mu) -> VecX {
       FilterState y = x;
-      y.features[1].bearing = x.features[1].bearing.boxPlus(d);
+      y.features[1].bearing = mu;
       VecX ry;
       MatX hy;
       EXPECT_TRUE(photometricMeasurement(y, 1, reference, pyr, cam, popt, 8.0, ry, hy));
       return ry;
     };
-    // Step of ~0.05 px: the residual is smooth at that scale (cubic sampling).
-    const MatX num = numericJacobian(f, 2, 2.5e-4);
     const Eigen::Matrix2d h = H.block<2, 2>(0, b);
-    // H uses the reference gradients (ROVIO's approximation), so allow 15 % of its norm.
-    EXPECT_LT((num - h).norm(), 0.15 * h.norm()) << "num\n" << num << "\nH\n" << h;
+    // H uses the reference gradients (ROVIO's approximation): every entry within 10 % of its norm
+    // (at most 4.5 % here). Step of ~0.05 px: the residual is smooth at that scale (cubic
+    // sampling).
+    EXPECT_MANIFOLD_JACOBIAN_NEAR(
+        "H of the bearing, feature at " + rvio::test::str(c0),
+        h,
+        residual,
+        x.features[1].bearing,
+        [](const Bearing& mu, const VecX& d) { return mu.boxPlus(d); },
+        0.1 * h.norm(),
+        2.5e-4);
     ++checked;
   }
   EXPECT_EQ(checked, 3);

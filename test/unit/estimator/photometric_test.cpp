@@ -1,3 +1,5 @@
+#include "rvio/estimator/vision/photometric.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -5,7 +7,7 @@
 
 #include "rvio/estimator/vision/feature_detector.h"
 #include "rvio/estimator/vision/patch_alignment.h"
-#include "rvio/estimator/vision/photometric.h"
+#include "support/jacobian_check.h"
 #include "vision_test_images.h"
 
 using namespace rvio::estimator::vision;
@@ -75,41 +77,34 @@ TEST(VisionAlignment, BrightnessChangeDoesNotMoveTheEstimate) {
   }
 }
 
-// Largest relative mismatch between -d b_red / d c (central differences) and A_red over the
-// features of a smooth, low-contrast scene, on levels [min_level, max_level]. Huber off: its
-// weights would switch between the evaluations.
-double maxDerivativeMismatch(int min_level, int max_level) {
+// b_red(c + delta) ~= b_red(c) - A_red delta on ROVIO's levels 1-2, on the features of a smooth,
+// low-contrast scene (Huber off: its weights would switch between the evaluations). The model is
+// not exact: the central-difference gradients of the reference underestimate the slope of texture
+// only a few pixels wide on level 2, and the 8-bit rounding adds slope noise (at most 5.7 % of
+// |A_red| in an entry here), which the IEKF iterations absorb. A wrong sign, level scale 0.5^l or
+// gain factor (0.8) fails.
+TEST(VisionPhotometric, NumericDerivativeOfBRedIsMinusARed) {
   const Eigen::Vector2d shift(0.3, 0.2);
   const Scene s = makeScene(shift, 0.8, 10.0, true);
   EXPECT_GE(s.features.size(), 15u);
   PhotometricOptions opt;
   opt.use_huber = false;
-  opt.min_level = min_level;
-  opt.max_level = max_level;
-  const double h = 0.05;
-  double worst = 0.0;
+  opt.min_level = 1;
+  opt.max_level = 2;
   for (const DetectedFeature& f : s.features) {
     const Eigen::Vector2d c = f.pixel + shift + Eigen::Vector2d(0.15, -0.1);
     const PhotometricReduction r0 = reducePhotometric(s.cur, f.patch, c, kIdentity, opt);
     EXPECT_TRUE(r0.valid);
-    Eigen::Matrix2d numeric;
-    for (int d = 0; d < 2; ++d) {
-      const Eigen::Vector2d step = h * Eigen::Vector2d::Unit(d);
-      const PhotometricReduction rp = reducePhotometric(s.cur, f.patch, c + step, kIdentity, opt);
-      const PhotometricReduction rm = reducePhotometric(s.cur, f.patch, c - step, kIdentity, opt);
-      numeric.col(d) = (rp.b_red - rm.b_red) / (2 * h);
-    }
-    worst = std::max(worst, (numeric + r0.A_red).norm() / r0.A_red.norm());
+    EXPECT_JACOBIAN_NEAR(
+        "d b_red / d c, feature at " + rvio::test::str(f.pixel),
+        -r0.A_red,
+        [&](const Eigen::Vector2d& p) {
+          return reducePhotometric(s.cur, f.patch, p, kIdentity, opt).b_red;
+        },
+        c,
+        0.09 * r0.A_red.norm(),
+        0.05);
   }
-  return worst;
-}
-
-// b_red(c + delta) ~= b_red(c) - A_red delta on ROVIO's levels 1-2. The model is not exact: the
-// central-difference gradients of the reference underestimate the slope of texture only a few
-// pixels wide on level 2, and the 8-bit rounding adds slope noise (together ~8% here), which the
-// IEKF iterations absorb. A wrong sign, level scale 0.5^l or gain factor (0.8) fails.
-TEST(VisionPhotometric, NumericDerivativeOfBRedIsMinusARed) {
-  EXPECT_LT(maxDerivativeMismatch(1, 2), 0.12);
 }
 
 // The first Gauss-Newton step A_red^-1 b_red points at the true match.
