@@ -1,7 +1,10 @@
-// Radar quantities: the rigid-body radar velocity against finite differences, the Doppler wrap.
+// Tests for sensors/include/rvio/sensors/radar/radar_geometry.h: the rigid-body radar velocity
+// and the radial speed against central differences in time, the Doppler wrap.
 #include "rvio/sensors/radar/radar_geometry.h"
 
 #include <gtest/gtest.h>
+
+#include "support/jacobian_check.h"
 
 namespace rvio::sensors {
 namespace {
@@ -19,22 +22,26 @@ TEST(RadarGeometry, RadarVelocityMatchesFiniteDifferenceOfRadarPosition) {
       Eigen::AngleAxisd(-1.1, Eigen::Vector3d(1, 0.3, 0.5).normalized()).toRotationMatrix();
   const Eigen::Vector3d p0(3, -2, 1), v_I(1.5, -0.7, 0.4), w_B(0.9, -1.3, 2.1);
   // body: p_IB(t) = p0 + v_I t, R_IB(t) = R0 Exp(ω_B t); radar origin p_IR(t) = p_IB + R_IB p_BR_B
-  auto p_IR = [&](double t) -> Eigen::Vector3d {
-    return p0 + v_I * t + R0 * expSo3(w_B * t) * p_BR_B;
+  // and in the radar axes at t = 0: R_IR(0)ᵀ p_IR(t), whose rate at t = 0 is v_R
+  const Eigen::Matrix3d R_IR0 = R0 * q_BR.toRotationMatrix();
+  auto p_IR_R = [&](const Eigen::Matrix<double, 1, 1>& t) -> Eigen::Vector3d {
+    return R_IR0.transpose() * (p0 + v_I * t(0) + R0 * expSo3(w_B * t(0)) * p_BR_B);
   };
-  const double h = 1e-6;
-  const Eigen::Vector3d v_fd_I = (p_IR(h) - p_IR(-h)) / (2 * h);
-  const Eigen::Vector3d v_fd_R = (R0 * q_BR.toRotationMatrix()).transpose() * v_fd_I;
   const Eigen::Vector3d v_R = radarVelocity_R(q_BR, p_BR_B, R0.transpose() * v_I, w_B);
-  EXPECT_LT((v_R - v_fd_R).norm(), 1e-8) << v_R.transpose() << " vs " << v_fd_R.transpose();
+  EXPECT_JACOBIAN_NEAR("v_R", v_R, p_IR_R, Eigen::Matrix<double, 1, 1>::Zero(), 1e-8);
 }
 
 TEST(RadarGeometry, RadialSpeedIsRangeRate) {
   // target at p, radar moving at v: d|p - x(t)|/dt = -μᵀ v
   const Eigen::Vector3d p(4, 1, -0.5), v(1.2, 0.3, -0.8), vt(0.1, -0.4, 0.2);
-  const double h = 1e-6;
-  auto range = [&](double t) { return ((p + vt * t) - v * t).norm(); };
-  EXPECT_NEAR(radialSpeed(p.normalized(), v, vt), (range(h) - range(-h)) / (2 * h), 1e-8);
+  auto range = [&](const Eigen::Matrix<double, 1, 1>& t) {
+    return ((p + vt * t(0)) - v * t(0)).norm();
+  };
+  EXPECT_JACOBIAN_NEAR("range rate",
+                       Eigen::Matrix<double, 1, 1>::Constant(radialSpeed(p.normalized(), v, vt)),
+                       range,
+                       Eigen::Matrix<double, 1, 1>::Zero(),
+                       1e-8);
 }
 
 TEST(RadarGeometry, DopplerWrapsIntoNyquistInterval) {
