@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "rvio/estimator/vision/feature_detector.h"
@@ -299,6 +301,7 @@ TEST(VisionAlignment, SeedsSpanTheLongAxesOfTheUncertainty) {
 
 namespace {
 
+/// The same bits: the same call on the same input.
 void expectSameBits(const PhotometricReduction& a, const PhotometricReduction& b) {
   EXPECT_EQ(a.valid, b.valid);
   EXPECT_EQ(a.A_red, b.A_red);
@@ -309,12 +312,32 @@ void expectSameBits(const PhotometricReduction& a, const PhotometricReduction& b
   EXPECT_EQ(a.num_rows, b.num_rows);
 }
 
+/// The same reduction up to the order of its sums over the n rows. Every output goes through
+/// three chained n-term sums (the means; the variance and covariance; the normal equations), so
+/// 16 ulps x n of its magnitude: |A_red| for A_red; for b_red = R⁻ᵀ Aᵀ e, whose sums are bounded
+/// by |A_red| √n RMS (Cauchy-Schwarz), √n RMS; |gain| (at least 1) for the gain; an intensity
+/// (255 x the gain) for the offset and the RMS error.
+void expectSameReduction(const PhotometricReduction& a, const PhotometricReduction& b) {
+  ASSERT_EQ(a.valid, b.valid);
+  ASSERT_EQ(a.num_rows, b.num_rows);
+  const auto tol = [n = b.num_rows](double magnitude) {
+    return rvio::test::reorderingTolerance(n, magnitude, 16.0);
+  };
+  const double gain = std::max(1.0, std::abs(b.gain)), intensity = 255.0 * gain;
+  EXPECT_MATRIX_NEAR("A_red", a.A_red, b.A_red, tol(b.A_red.cwiseAbs().maxCoeff()));
+  EXPECT_MATRIX_NEAR("b_red", a.b_red, b.b_red, tol(std::sqrt(b.num_rows) * b.rms_error));
+  EXPECT_NEAR(a.gain, b.gain, tol(gain));
+  EXPECT_NEAR(a.offset, b.offset, tol(intensity));
+  EXPECT_NEAR(a.rms_error, b.rms_error, tol(intensity));
+}
+
 }  // namespace
 
 // One prepared reference serves every iteration: at any pixel, on any pyramid, its reduction is
 // that of a reference prepared on exactly the levels that could be sampled there (the prepared
-// sums when all could, the sums of the sampled levels' rows when some left the image).
-TEST(VisionPhotometric, PreparedReferenceGivesTheBitsOfTheLevelsSampled) {
+// sums when all could, the sums of the sampled levels' rows when some left the image), to the
+// rounding of those sums; and the same call again gives the same bits.
+TEST(VisionPhotometric, PreparedReferenceMatchesAReferenceOfTheLevelsSampled) {
   const Scene s = makeScene({0.8, -0.4}, 1.2, 5.0);
   const Eigen::Vector2d centre(180.0, 140.0);
   const MultilevelPatch patch = MultilevelPatch::extract(s.ref, centre, 3);
@@ -335,18 +358,18 @@ TEST(VisionPhotometric, PreparedReferenceGivesTheBitsOfTheLevelsSampled) {
   EXPECT_EQ(inside.num_rows, 4 * kPatchArea);
   EXPECT_EQ(near.num_rows, 3 * kPatchArea);
   EXPECT_EQ(nearer.num_rows, 2 * kPatchArea);
-  expectSameBits(near, reducePhotometric(s.cur, fine, {20.0, 140.0}, opt));
-  expectSameBits(nearer, reducePhotometric(s.cur, finest, {12.0, 140.0}, opt));
-  // stateless: the same again after other pixels; the one-shot form is the same reduction
+  expectSameReduction(near, reducePhotometric(s.cur, fine, {20.0, 140.0}, opt));
+  expectSameReduction(nearer, reducePhotometric(s.cur, finest, {12.0, 140.0}, opt));
+  // stateless: the same bits again after other pixels; the one-shot form is the same reduction
   expectSameBits(reducePhotometric(s.cur, all, centre, opt), inside);
   opt.min_level = 0;
   opt.max_level = 3;
-  expectSameBits(reducePhotometric(s.cur, patch, centre, warp, opt), inside);
+  expectSameReduction(reducePhotometric(s.cur, patch, centre, warp, opt), inside);
   // a current pyramid with fewer levels uses the ones it has
   ImagePyramid two;
   two.build(s.cur.level(0), 2);
-  expectSameBits(reducePhotometric(two, all, centre, opt),
-                 reducePhotometric(two, finest, centre, opt));
+  expectSameReduction(reducePhotometric(two, all, centre, opt),
+                      reducePhotometric(two, finest, centre, opt));
   EXPECT_FALSE(reducePhotometric(s.cur, all, {2.0, 140.0}, opt).valid);  // no level fits
   const PhotometricReference singular(patch, Eigen::Matrix2d::Zero(), 0, 3);
   EXPECT_FALSE(reducePhotometric(s.cur, singular, centre, opt).valid);
