@@ -1,5 +1,6 @@
-// REVE-style radar ego-velocity: recovery with outliers (LSQ and ODR paths), rejection of
-// ill-conditioned and too-small scans, the zero-velocity test and the body-velocity transform.
+// Tests for estimator/src/radar/ego_velocity.cpp, REVE-style radar ego-velocity: recovery with
+// outliers (LSQ and ODR paths), rejection of ill-conditioned and too-small scans, the
+// zero-velocity test and the body-velocity transform.
 #include "rvio/estimator/radar/ego_velocity.h"
 
 #include <gtest/gtest.h>
@@ -105,17 +106,25 @@ TEST(EgoVelocity, RejectsAnIllConditionedScan) {
   EXPECT_FALSE(est.usable());
 }
 
-TEST(EgoVelocity, RejectsScansOfOneOrTwoPoints) {
-  for (int n : {0, 1, 2, 3}) {
-    ScanSpec spec;
-    spec.points = n;
-    spec.outlier_share = 0.0;
-    const EgoVelocityEstimate est =
-        estimateEgoVelocity(syntheticScan(Vector3d(2.0, 0.5, 0.1), spec), EgoVelocityConfig{});
-    EXPECT_EQ(est.status, EgoVelocityStatus::kTooFewPoints) << n << " points";
-    EXPECT_FALSE(est.usable());
-  }
+// Scans of zero to three points: fewer than the four inliers a fit with a covariance needs.
+class EgoVelocityFewPoints : public ::testing::TestWithParam<int> {};
+
+TEST_P(EgoVelocityFewPoints, AreRejected) {
+  ScanSpec spec;
+  spec.points = GetParam();
+  spec.outlier_share = 0.0;
+  const EgoVelocityEstimate est =
+      estimateEgoVelocity(syntheticScan(Vector3d(2.0, 0.5, 0.1), spec), EgoVelocityConfig{});
+  EXPECT_EQ(est.status, EgoVelocityStatus::kTooFewPoints);
+  EXPECT_FALSE(est.usable());
 }
+
+INSTANTIATE_TEST_SUITE_P(ScanSizes,
+                         EgoVelocityFewPoints,
+                         ::testing::Range(0, 4),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return std::to_string(info.param) + "Points";
+                         });
 
 TEST(EgoVelocity, FilteredPointsDoNotCount) {
   // 30 points, all turned behind the radar (beyond ±60° azimuth): nothing is valid

@@ -1,6 +1,6 @@
-// RadarFusion: the four configurations by name, the radar YAML section, a one/two-point scan that
-// still informs radvio but is rejected by rrxio's ego-velocity, voxel insertion after a Doppler
-// update and the lock-out recovery of a wrong state.
+// Tests for estimator/src/radar/radar_fusion.cpp, RadarFusion: the four configurations by name, the
+// radar YAML section, a one/two-point scan that still informs radvio but is rejected by rrxio's
+// ego-velocity, voxel insertion after a Doppler update and the lock-out recovery of a wrong state.
 #include "rvio/estimator/radar/radar_fusion.h"
 
 #include <gtest/gtest.h>
@@ -89,35 +89,44 @@ TEST(RadarFusionConfig, ReadsYamlInDegreesAndRejectsUnknownKeys) {
   EXPECT_NE(all.find("radar.extrinsics_excitation.min_bearing_spread"), std::string::npos) << all;
 }
 
-TEST(RadarFusion, SparseScanStillUpdatesRadvioButRrxioRejectsIt) {
-  for (int n : {1, 2}) {
-    RadarScan scan;
-    FilterState truth = movingState(true);
-    scan.points.push_back(consistentPoint(truth, Vec3(6.0, 1.0, 0.2)));
-    if (n == 2) scan.points.push_back(consistentPoint(truth, Vec3(5.0, -2.0, -0.5)));
+// A scan of one or of two points.
+class RadarFusionSparseScan : public ::testing::TestWithParam<int> {};
 
-    FilterState radvio = truth;
-    radvio.nav.v_B += Vec3(0.2, -0.1, 0.05);  // a prior velocity error the points can reduce
-    RadarFusion radvio_fusion(RadarFusionConfig::preset("radvio"), truth.radar);
-    const Mat3 before = radvio.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel);
-    const RadarScanReport rep = radvio_fusion.update(radvio, scan, Vec3::Zero());
-    EXPECT_EQ(rep.doppler.accepted, n);
-    const Mat3 after = radvio.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel);
-    for (const RadarPoint& p : scan.points) {
-      const Vec3 mu = p.p_R.normalized();
-      EXPECT_LT(mu.dot(after * mu), 0.05 * mu.dot(before * mu)) << n << " points";
-    }
+TEST_P(RadarFusionSparseScan, StillUpdatesRadvioButRrxioRejectsIt) {
+  const int n = GetParam();
+  RadarScan scan;
+  FilterState truth = movingState(true);
+  scan.points.push_back(consistentPoint(truth, Vec3(6.0, 1.0, 0.2)));
+  if (n == 2) scan.points.push_back(consistentPoint(truth, Vec3(5.0, -2.0, -0.5)));
 
-    FilterState rrxio = movingState(false);
-    RadarFusion rrxio_fusion(RadarFusionConfig::preset("rrxio"), truth.radar);
-    const FilterState rrxio_before = rrxio;
-    const RadarScanReport rr = rrxio_fusion.update(rrxio, scan, Vec3::Zero());
-    EXPECT_EQ(rr.ego_velocity.status, EgoVelocityStatus::kTooFewPoints);
-    EXPECT_FALSE(rr.velocity_update.has_value());
-    EXPECT_EQ(rrxio.P, rrxio_before.P);
-    EXPECT_EQ(rrxio_fusion.counters().ego_velocity_rejected, 1);
+  FilterState radvio = truth;
+  radvio.nav.v_B += Vec3(0.2, -0.1, 0.05);  // a prior velocity error the points can reduce
+  RadarFusion radvio_fusion(RadarFusionConfig::preset("radvio"), truth.radar);
+  const Mat3 before = radvio.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel);
+  const RadarScanReport rep = radvio_fusion.update(radvio, scan, Vec3::Zero());
+  EXPECT_EQ(rep.doppler.accepted, n);
+  const Mat3 after = radvio.P.block<3, 3>(StateLayout::kVel, StateLayout::kVel);
+  for (const RadarPoint& p : scan.points) {
+    const Vec3 mu = p.p_R.normalized();
+    EXPECT_LT(mu.dot(after * mu), 0.05 * mu.dot(before * mu));
   }
+
+  FilterState rrxio = movingState(false);
+  RadarFusion rrxio_fusion(RadarFusionConfig::preset("rrxio"), truth.radar);
+  const FilterState rrxio_before = rrxio;
+  const RadarScanReport rr = rrxio_fusion.update(rrxio, scan, Vec3::Zero());
+  EXPECT_EQ(rr.ego_velocity.status, EgoVelocityStatus::kTooFewPoints);
+  EXPECT_FALSE(rr.velocity_update.has_value());
+  EXPECT_EQ(rrxio.P, rrxio_before.P);
+  EXPECT_EQ(rrxio_fusion.counters().ego_velocity_rejected, 1);
 }
+
+INSTANTIATE_TEST_SUITE_P(Points,
+                         RadarFusionSparseScan,
+                         ::testing::Values(1, 2),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return info.param == 1 ? "OnePoint" : "TwoPoints";
+                         });
 
 RadarScan denseScan(const FilterState& truth, int n) {
   RadarScan scan;
