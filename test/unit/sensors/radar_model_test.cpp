@@ -1,4 +1,5 @@
-// The FMCW radar model against analytic worlds (issue 4's list).
+// Tests for sensors/src/radar/radar_model.cpp: the FMCW radar model against analytic worlds
+// (issue 4's list).
 #include "rvio/sensors/radar/radar_model.h"
 
 #include <gtest/gtest.h>
@@ -133,7 +134,12 @@ TEST(RadarModel, RotationOnlyGivesLeverArmRadialSpeeds) {
   EXPECT_GT(max_truth, 0.5 * speed);  // the scan does see large radial speeds
 }
 
-TEST(RadarModel, NothingOutsideFieldOfViewOrBeyondMaxRange) {
+// A sphere around the radar well inside, just inside, just beyond and well beyond its 20.013 m
+// range.
+class RadarModelInASphere : public ::testing::TestWithParam<double> {};
+
+TEST_P(RadarModelInASphere, NothingOutsideFieldOfViewOrBeyondMaxRange) {
+  const double radius = GetParam();
   RadarParams params;  // default noise: bearings near the FoV edge get pushed across it
   params.max_points = 100000;
   params.peak_grouping = false;
@@ -141,34 +147,39 @@ TEST(RadarModel, NothingOutsideFieldOfViewOrBeyondMaxRange) {
   params.snr_at_1m_db = 70.0;  // strong returns up to the FoV edge and the maximum range
   const RadarModel model(params, {}, 3);
   const double half_az = 0.5 * params.fov_az_deg * kDeg, half_el = 0.5 * params.fov_el_deg * kDeg;
-  for (double radius : {12.0, 19.95, 20.05, 30.0}) {
-    AnalyticRayCaster world;
-    AnalyticSphere sphere;
-    sphere.radius = radius;
-    world.addSphere(sphere);
-    double widest_az = 0.0;
-    size_t total = 0;
-    for (uint64_t k = 0; k < 5; ++k) {
-      const RadarScan scan = model.scan(0, k, {}, world);
-      total += scan.points.size();
-      for (const RadarPoint& p : scan.points) {
-        const Eigen::Vector3d mu = bearingOf(p);
-        EXPECT_LE(p.p_R.norm(), params.max_range_m);
-        EXPECT_LE(std::abs(azimuth(mu)), half_az + 1e-9);
-        EXPECT_LE(std::abs(elevation(mu)), half_el + 1e-9);
-        if (p.p_R.norm() > radius - 0.1 && p.p_R.norm() < radius + 0.1) {
-          widest_az = std::max(widest_az, std::abs(azimuth(mu)));
-        }
+  AnalyticRayCaster world;
+  AnalyticSphere sphere;
+  sphere.radius = radius;
+  world.addSphere(sphere);
+  double widest_az = 0.0;
+  size_t total = 0;
+  for (uint64_t k = 0; k < 5; ++k) {
+    const RadarScan scan = model.scan(0, k, {}, world);
+    total += scan.points.size();
+    for (const RadarPoint& p : scan.points) {
+      const Eigen::Vector3d mu = bearingOf(p);
+      EXPECT_LE(p.p_R.norm(), params.max_range_m);
+      EXPECT_LE(std::abs(azimuth(mu)), half_az + 1e-9);
+      EXPECT_LE(std::abs(elevation(mu)), half_el + 1e-9);
+      if (p.p_R.norm() > radius - 0.1 && p.p_R.norm() < radius + 0.1) {
+        widest_az = std::max(widest_az, std::abs(azimuth(mu)));
       }
     }
-    EXPECT_GT(total, 0u);
-    if (radius < params.max_range_m) {
-      EXPECT_GT(widest_az, half_az - 10 * kDeg) << "the FoV edge is populated";
-    } else {
-      EXPECT_EQ(widest_az, 0.0) << "no true return beyond max range";
-    }
+  }
+  EXPECT_GT(total, 0u);
+  if (radius < params.max_range_m) {
+    EXPECT_GT(widest_az, half_az - 10 * kDeg) << "the FoV edge is populated";
+  } else {
+    EXPECT_EQ(widest_az, 0.0) << "no true return beyond max range";
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Radii,
+                         RadarModelInASphere,
+                         ::testing::Values(12.0, 19.95, 20.05, 30.0),
+                         [](const ::testing::TestParamInfo<double>& info) {
+                           return "Radius" + std::to_string(std::lround(info.param * 100.0)) + "cm";
+                         });
 
 TEST(RadarModel, HalvingReflectivityLowersSnrBy3dB) {
   const RadarParams params = quietParams();
