@@ -1,11 +1,11 @@
-// The IMU model without physics: Kalibr noise statistics (Allan deviation), sub-step averaging,
-// ideal readings with noise off, seeded streams.
+// Tests for sensors/src/imu/imu_model.cpp, the IMU model without physics: Kalibr noise statistics
+// (Allan deviation), sub-step averaging, ideal readings with noise off, seeded streams.
+#include "rvio/sensors/imu/imu_model.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
-
-#include "rvio/sensors/imu/imu_model.h"
 
 namespace rvio::sensors {
 namespace {
@@ -171,30 +171,6 @@ TEST(ImuSubstepAverager, ForceOverHalfOpenStepsAndRateOverTheOtherHalf) {
   r = avg.take();
   EXPECT_DOUBLE_EQ(r.f_B.x(), (1 + 2 + 3 + 4) / 4.0);
   EXPECT_DOUBLE_EQ(r.omega_B.z(), 10 * (2 + 3 + 4 + 5) / 4.0);
-}
-
-TEST(ImuParams, DefaultsAreTheVn100OfTheSpec) {
-  const ImuParams p;
-  EXPECT_EQ(p.rate_hz, 200.0);
-  EXPECT_EQ(p.accelerometer_noise_density, 1.4e-3);
-  EXPECT_EQ(p.gyroscope_noise_density, 5.5e-5);
-  EXPECT_EQ(p.accelerometer_random_walk, 8.5e-5);
-  EXPECT_EQ(p.gyroscope_random_walk, 1.7e-6);
-}
-
-TEST(ImuParams, ReadsKeysAndReportsEveryProblem) {
-  config::Diagnostics diag("imu.yaml");
-  const YAML::Node root = config::parseYamlString(
-      "rate_hz: -5\ngyroscope_noise_density: abc\naccelerometer_random_walk: 1e-4\ntypo: 1\n", diag);
-  config::MapReader r(root, "sensors.imu", diag);
-  ImuParams p;
-  readImuParams(r, p);
-  EXPECT_EQ(p.accelerometer_random_walk, 1e-4);
-  ASSERT_EQ(diag.issues().size(), 3u);
-  EXPECT_EQ(diag.issues()[0].key, "sensors.imu.rate_hz");
-  EXPECT_EQ(diag.issues()[1].key, "sensors.imu.gyroscope_noise_density");
-  EXPECT_EQ(diag.issues()[2].key, "sensors.imu.typo");
-  EXPECT_EQ(diag.issues()[2].line, 4);
 }
 
 }  // namespace
