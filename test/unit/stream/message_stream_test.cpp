@@ -1,13 +1,16 @@
-// The fan-out: every sink gets the same stream in order; a throwing sink is isolated; costs are
+// Tests for sim/src/stream/message_stream.cpp and its broadcast queue (broadcast_queue.h), the
+// fan-out: every sink gets the same stream in order; a throwing sink is isolated; costs are
 // counted per sink; an out-of-order stream is a harness bug.
+#include "rvio/sim/stream/message_stream.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 
 #include "../../sim/src/stream/broadcast_queue.h"  // private; its batched wake-ups tested directly
-#include "rvio/sim/stream/message_stream.h"
 
 namespace rvio::sim {
 namespace {
@@ -92,70 +95,93 @@ TEST(MessageStream, AThrowingSinkFailsAloneWithItsReason) {
 
 // A stream far longer than the workers' queue (256 messages), with one slow sink, so the producer
 // waits for the slowest worker; every sink must still see exactly the stream, in order, whatever
-// the number of threads.
-TEST(MessageStream, WorkerThreadsDeliverTheSameStreamToEverySink) {
-  std::vector<std::string> reference;
-  for (int threads : {0, 1, 2, 3, 8}) {
-    MessageFanOut fan(threads);
-    EXPECT_EQ(fan.workerThreads(), threads);
-    Recorder sinks[3];
-    sinks[2].throw_at_image = 116;  // at the image of t = 100 (115 messages before, imu 100): alone
-    for (int i = 0; i < 3; ++i) fan.add("s" + std::to_string(i), &sinks[i]);
-    for (TimeNs t = 0; t < 1000; ++t) {
-      fan.onImu(imu(t));
-      if (t % 10 == 0) fan.onImage(image(t));
-      if (t % 20 == 5) fan.onRadar(scan(t, 0));
+// the number of threads (0: the caller's thread delivers).
+class MessageStreamThreads : public ::testing::TestWithParam<int> {};
+
+TEST_P(MessageStreamThreads, WorkerThreadsDeliverTheSameStreamToEverySink) {
+  const int threads = GetParam();
+  MessageFanOut fan(threads);
+  EXPECT_EQ(fan.workerThreads(), threads);
+  Recorder sinks[3];
+  sinks[2].throw_at_image = 116;  // at the image of t = 100 (115 messages before, imu 100): alone
+  for (int i = 0; i < 3; ++i) fan.add("s" + std::to_string(i), &sinks[i]);
+  std::vector<std::string> stream;  // what was sent, in order
+  for (TimeNs t = 0; t < 1000; ++t) {
+    fan.onImu(imu(t));
+    stream.push_back("imu" + std::to_string(t));
+    if (t % 10 == 0) {
+      fan.onImage(image(t));
+      stream.push_back("img" + std::to_string(t));
     }
-    if (threads > 0) {
-      EXPECT_TRUE(fan.running());
-      EXPECT_THROW(fan.stats(), std::logic_error);
+    if (t % 20 == 5) {
+      fan.onRadar(scan(t, 0));
+      stream.push_back("rad" + std::to_string(t));
     }
-    fan.finish();
-    EXPECT_FALSE(fan.running());
-    EXPECT_THROW(fan.onImu(imu(2000)), std::logic_error);  // nothing after finish()
-    if (reference.empty()) reference = sinks[0].seen;
-    EXPECT_EQ(reference.size(), 1000u + 100u + 50u);
-    EXPECT_EQ(sinks[0].seen, reference) << threads << " threads";
-    EXPECT_EQ(sinks[1].seen, reference) << threads << " threads";
-    EXPECT_EQ(sinks[2].seen.size(), 116u);
-    EXPECT_TRUE(fan.stats("s2").failed);
-    EXPECT_EQ(fan.stats("s2").failure, "boom");
-    EXPECT_EQ(fan.stats("s1").images, 100u);
-    EXPECT_EQ(fan.stats("s1").radar_scans, 50u);
-    EXPECT_EQ(fan.messages(), 1150u);
   }
+  if (threads > 0) {
+    EXPECT_TRUE(fan.running());
+    EXPECT_THROW(fan.stats(), std::logic_error);
+  }
+  fan.finish();
+  EXPECT_FALSE(fan.running());
+  EXPECT_THROW(fan.onImu(imu(2000)), std::logic_error);  // nothing after finish()
+  EXPECT_EQ(stream.size(), 1000u + 100u + 50u);
+  EXPECT_EQ(sinks[0].seen, stream);
+  EXPECT_EQ(sinks[1].seen, stream);
+  EXPECT_EQ(sinks[2].seen.size(), 116u);
+  EXPECT_TRUE(fan.stats("s2").failed);
+  EXPECT_EQ(fan.stats("s2").failure, "boom");
+  EXPECT_EQ(fan.stats("s1").images, 100u);
+  EXPECT_EQ(fan.stats("s1").radar_scans, 50u);
+  EXPECT_EQ(fan.messages(), 1150u);
 }
+
+INSTANTIATE_TEST_SUITE_P(Threads,
+                         MessageStreamThreads,
+                         ::testing::Values(0, 1, 2, 3, 8),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                           return info.param == 0 ? std::string("CallersThread")
+                                                  : std::to_string(info.param) + "Workers";
+                         });
 
 // The queue under the worker threads, at capacities where batching degenerates (1, 2, 5) and at
 // the fan-out's (256): every consumer reads every message in order, including a slow one and one
 // that finishes its work instantly (it runs dry and sleeps for batches), and nothing deadlocks at
 // the stream's end however many messages are still short of a batch.
-TEST(MessageStream, BroadcastQueueDeliversEveryMessageToEveryConsumerInOrder) {
-  for (size_t capacity : {1, 2, 5, 256}) {
-    for (int messages : {0, 1, 31, 1000}) {
-      BroadcastQueue q(capacity, 3);
-      std::vector<std::vector<TimeNs>> got(3);
-      std::vector<std::thread> consumers;
-      for (size_t c = 0; c < 3; ++c) {
-        consumers.emplace_back([&, c] {
-          int n = 0;
-          while (const Message* m = q.next(c)) {
-            got[c].push_back(std::get<ImuSample>(*m).t_ns);
-            if (c == 2 && ++n % 97 == 0) std::this_thread::sleep_for(std::chrono::microseconds(300));
-            q.release(c);
-          }
-        });
+class BroadcastQueueSize : public ::testing::TestWithParam<std::tuple<size_t, int>> {};
+
+TEST_P(BroadcastQueueSize, DeliversEveryMessageToEveryConsumerInOrder) {
+  const auto [capacity, messages] = GetParam();
+  BroadcastQueue q(capacity, 3);
+  std::vector<std::vector<TimeNs>> got(3);
+  std::vector<std::thread> consumers;
+  for (size_t c = 0; c < 3; ++c) {
+    consumers.emplace_back([&, c] {
+      int n = 0;
+      while (const Message* m = q.next(c)) {
+        got[c].push_back(std::get<ImuSample>(*m).t_ns);
+        if (c == 2 && ++n % 97 == 0) std::this_thread::sleep_for(std::chrono::microseconds(300));
+        q.release(c);
       }
-      for (int t = 0; t < messages; ++t) q.push(Message(imu(t)));
-      q.close();
-      for (std::thread& t : consumers) t.join();
-      for (size_t c = 0; c < 3; ++c) {
-        ASSERT_EQ(got[c].size(), static_cast<size_t>(messages)) << "capacity " << capacity;
-        for (int t = 0; t < messages; ++t) ASSERT_EQ(got[c][t], t) << "capacity " << capacity;
-      }
-    }
+    });
+  }
+  for (int t = 0; t < messages; ++t) q.push(Message(imu(t)));
+  q.close();
+  for (std::thread& t : consumers) t.join();
+  for (size_t c = 0; c < 3; ++c) {
+    ASSERT_EQ(got[c].size(), static_cast<size_t>(messages)) << "consumer " << c;
+    for (int t = 0; t < messages; ++t) ASSERT_EQ(got[c][t], t) << "consumer " << c;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(CapacitiesAndLengths,
+                         BroadcastQueueSize,
+                         ::testing::Combine(::testing::Values<size_t>(1, 2, 5, 256),
+                                            ::testing::Values(0, 1, 31, 1000)),
+                         [](const ::testing::TestParamInfo<std::tuple<size_t, int>>& info) {
+                           return "Capacity" + std::to_string(std::get<0>(info.param)) +
+                                  "Messages" + std::to_string(std::get<1>(info.param));
+                         });
 
 TEST(MessageStream, WorkersStopWhenTheFanOutIsDestroyedMidStream) {
   Recorder sink;
