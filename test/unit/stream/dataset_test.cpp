@@ -298,13 +298,14 @@ TEST(Dataset, SubFilteredRowsOfEveryWidthDecodeExactly) {
     cv::Mat image(5, width, CV_8UC1);
     rng.fill(image, cv::RNG::UNIFORM, 0, 256);
     for (uint8_t filter : {0, 1}) {
+      SCOPED_TRACE("width " + std::to_string(width) + ", filter " + std::to_string(filter));
       const std::vector<uint8_t> png = grayPngWithFilter(image, filter);
       std::string why;
       const cv::Mat got = decoder.decode(png.data(), png.size(), why);
       ASSERT_FALSE(got.empty()) << why;
-      EXPECT_EQ(cv::norm(got, image, cv::NORM_INF), 0.0) << "width " << width;
+      EXPECT_EQ(cv::norm(got, image, cv::NORM_INF), 0.0);
       const cv::Mat opencv = cv::imdecode(png, cv::IMREAD_UNCHANGED);
-      EXPECT_EQ(cv::norm(opencv, image, cv::NORM_INF), 0.0) << "width " << width;
+      EXPECT_EQ(cv::norm(opencv, image, cv::NORM_INF), 0.0);
     }
   }  // a file larger than the reader's first buffer (64 kB) is read whole
   cv::Mat noise(300, 400, CV_8UC1);
