@@ -1,5 +1,6 @@
-// Scenario files: the default loads and round-trips; every broken file in test/data/bad_scenarios
-// gives the message its "# expect:" lines state, and `radvio sim` exits with 1 without crashing.
+// Tests for sim/src/harness/scenario_loader.cpp, the scenario files: the default loads and
+// round-trips; every broken file in test/data/bad_scenarios gives the message its "# expect:" lines
+// state, and `radvio sim` exits with 1 without crashing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -27,14 +28,22 @@ TEST(Scenario, DefaultLoadsWithItsSettings) {
   EXPECT_EQ(s.stepNs(), 1'000'000);
 }
 
-TEST(Scenario, EffectiveConfigLoadsBackToTheSameScenario) {
-  for (const char* file : {"scenarios/default.yaml", "test/data/scenarios/short.yaml"}) {
-    const Scenario a = loadScenario((kSource / file).string());
-    const std::string yaml = scenarioToYaml(a);
-    const Scenario b = parseScenario(yaml, "effective.yaml");
-    EXPECT_EQ(scenarioToYaml(b), yaml) << file;
-  }
+class ScenarioFile : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ScenarioFile, EffectiveConfigLoadsBackToTheSameScenario) {
+  const Scenario a = loadScenario((kSource / GetParam()).string());
+  const std::string yaml = scenarioToYaml(a);
+  const Scenario b = parseScenario(yaml, "effective.yaml");
+  EXPECT_EQ(scenarioToYaml(b), yaml);
 }
+
+INSTANTIATE_TEST_SUITE_P(DefaultAndShort,
+                         ScenarioFile,
+                         ::testing::Values("scenarios/default.yaml",
+                                           "test/data/scenarios/short.yaml"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           return info.index == 0 ? "Default" : "Short";
+                         });
 
 TEST(Scenario, SceneFromAnMjcfFileBesideTheScenario) {
   const Scenario s = loadScenario((kSource / "test/data/scenarios/scene_file.yaml").string());

@@ -143,16 +143,24 @@ TEST(Sweep, BadPathsAndValuesSayWhichKeyAndWhatIsAllowed) {
   }
 }
 
-TEST(Sweep, PredefinedSweepsAreValid) {
+class PredefinedSweep : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PredefinedSweep, IsValid) {
+  SweepSpec s = sweepPreset(GetParam()).spec;
+  s.base_file = kSource + "/" + s.base_file;
+  std::vector<SweepVariant> variants;
+  ASSERT_NO_THROW(variants = makeSweepVariants(s));
+  EXPECT_GE(variants.size(), 5u);
+  EXPECT_LE(*s.duration_s, 60.0) << "sweep points are short flights";
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets,
+                         PredefinedSweep,
+                         ::testing::Values("speed", "reflectivity", "fog", "darkness"),
+                         [](const auto& info) { return std::string(info.param); });
+
+TEST(Sweep, PresetsAreFoundByNameAndTheSpeedSweepCrossesTheDopplerLimit) {
   ASSERT_GE(sweepPresets().size(), 4u);
-  for (const char* name : {"speed", "reflectivity", "fog", "darkness"}) {
-    SweepSpec s = sweepPreset(name).spec;
-    s.base_file = kSource + "/" + s.base_file;
-    std::vector<SweepVariant> variants;
-    ASSERT_NO_THROW(variants = makeSweepVariants(s)) << name;
-    EXPECT_GE(variants.size(), 5u) << name;
-    EXPECT_LE(*s.duration_s, 60.0) << name << ": sweep points are short flights";
-  }
   EXPECT_THROW(sweepPreset("nope"), SweepError);
   // the speed sweep crosses the radar's Doppler limit
   const auto& speeds = sweepPreset("speed").spec.values;

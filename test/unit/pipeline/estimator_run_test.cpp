@@ -1,5 +1,6 @@
-// What the harness gives each configuration's estimator (harnessOdometryConfig): the radar's
-// stated Doppler noise and Doppler limit, the calibration, then --estimator-config overrides.
+// Tests for sim/src/pipeline/estimator_run.cpp: what the harness gives each configuration's
+// estimator (harnessOdometryConfig, configuration_run.h): the radar's stated Doppler noise and
+// Doppler limit, the calibration, then --estimator-config overrides.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -22,25 +23,36 @@ EstimatorSettings withOverrides(const std::string& name, const std::string& text
   return s;
 }
 
-TEST(HarnessOdometryConfig, DopplerNoiseAndLimitComeFromTheRadar) {
+// Each of the four configurations.
+class HarnessOdometryConfigOf : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(HarnessOdometryConfigOf, DopplerNoiseAndLimitComeFromTheRadar) {
+  const char* name = GetParam();
   DatasetCalibration c = test_support::calibration();
   c.radar->v_max_mps = 5.5;
   c.radar->az_resolution_deg = 25.0;
   c.radar->el_resolution_deg = 31.0;
-  for (const char* name : {"rio", "vio", "radvio", "rrxio"}) {
-    const OdometryConfig o = harnessOdometryConfig(name, c, {});
-    EXPECT_EQ(o.radar.doppler.noise_variance, 0.02) << name;  // the simulated sensor's σ², exactly
-    EXPECT_EQ(o.radar.doppler.max_unambiguous_speed_mps, 5.5) << name;
-    EXPECT_EQ(o.radar.doppler.angular_resolution_deg, 31.0) << name;  // the coarser axis
-    EXPECT_EQ(o.estimator.camera.fx, c.camera->fx) << name;
-    EXPECT_TRUE(o.estimator.filter.camera.p_BS_B.isApprox(c.T_BC.p_BS_B)) << name;
-    EXPECT_TRUE(o.estimator.filter.radar.q_BS.isApprox(c.T_BR.q_BS)) << name;
-    // everything else is the preset's
-    const OdometryConfig preset = OdometryConfig::preset(name);
-    EXPECT_EQ(o.estimator.filter.max_features, preset.estimator.filter.max_features) << name;
-    EXPECT_EQ(o.estimator.filter.radar_block, preset.estimator.filter.radar_block) << name;
-    EXPECT_EQ(o.radar.doppler.chi2_gate, preset.radar.doppler.chi2_gate) << name;
-  }
+  const OdometryConfig o = harnessOdometryConfig(name, c, {});
+  EXPECT_EQ(o.radar.doppler.noise_variance, 0.02);  // the simulated sensor's σ², exactly
+  EXPECT_EQ(o.radar.doppler.max_unambiguous_speed_mps, 5.5);
+  EXPECT_EQ(o.radar.doppler.angular_resolution_deg, 31.0);  // the coarser axis
+  EXPECT_EQ(o.estimator.camera.fx, c.camera->fx);
+  EXPECT_TRUE(o.estimator.filter.camera.p_BS_B.isApprox(c.T_BC.p_BS_B));
+  EXPECT_TRUE(o.estimator.filter.radar.q_BS.isApprox(c.T_BR.q_BS));
+  // everything else is the preset's
+  const OdometryConfig preset = OdometryConfig::preset(name);
+  EXPECT_EQ(o.estimator.filter.max_features, preset.estimator.filter.max_features);
+  EXPECT_EQ(o.estimator.filter.radar_block, preset.estimator.filter.radar_block);
+  EXPECT_EQ(o.radar.doppler.chi2_gate, preset.radar.doppler.chi2_gate);
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets,
+                         HarnessOdometryConfigOf,
+                         ::testing::Values("rio", "vio", "radvio", "rrxio"),
+                         [](const auto& info) { return std::string(info.param); });
+
+TEST(HarnessOdometryConfig, StatedDopplerNoiseGivesTheVariance) {
+  DatasetCalibration c = test_support::calibration();
   c.radar->doppler_noise_std_mps = 0.3;
   EXPECT_DOUBLE_EQ(harnessOdometryConfig("rio", c, {}).radar.doppler.noise_variance, 0.09);
 }
