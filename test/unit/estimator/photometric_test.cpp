@@ -1,83 +1,25 @@
+// Tests for estimator/src/vision/photometric.cpp: the photometric reduction (its derivative, its
+// Gauss-Newton step, the prepared reference), the patch error and the discriminativeness test.
 #include "rvio/estimator/vision/photometric.h"
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 
 #include "rvio/estimator/vision/feature_detector.h"
-#include "rvio/estimator/vision/patch_alignment.h"
 #include "support/jacobian_check.h"
 #include "vision_test_images.h"
 
 using namespace rvio::estimator::vision;
+using rvio::test::ShiftedScene;
+using rvio::test::shiftedScene;
 
 namespace {
 
 const Eigen::Matrix2d kIdentity = Eigen::Matrix2d::Identity();
 
-struct Scene {
-  ImagePyramid ref, cur;
-  std::vector<DetectedFeature> features;
-};
-
-// A reference image and the same texture shifted by `shift` (and re-lit), with 20 features.
-Scene makeScene(const Eigen::Vector2d& shift,
-                double gain = 1.0,
-                double offset = 0.0,
-                bool smooth = false) {
-  const rvio::test::BlobTexture tex = smooth
-                                          ? rvio::test::BlobTexture(42, 360, 280, 300, 6, 15, 0.3)
-                                          : rvio::test::BlobTexture(42, 360, 280);
-  Scene s;
-  s.ref.build(tex.render(), 4);
-  s.cur.build(tex.render(shift, gain, offset), 4);
-  DetectorOptions opt;
-  opt.bucket_radius_px = 40.0;  // a small image: pack the features closer than the default
-  s.features = detectFeatures(s.ref, {}, 20, opt);
-  return s;
-}
-
 }  // namespace
-
-// ROVIO's levels 1-2 on a texture quantised to 8 bits: RMS error below 0.05 px, none above 0.1.
-void expectRecovered(const Eigen::Vector2d& shift) {
-  const Scene s = makeScene(shift);
-  ASSERT_GE(s.features.size(), 15u);
-  double sq = 0.0;
-  for (const DetectedFeature& f : s.features) {
-    const AlignmentResult r = alignPatch(s.cur, f.patch, f.pixel, kIdentity);
-    ASSERT_TRUE(r.converged) << f.pixel.transpose();
-    const double err = (r.pixel - (f.pixel + shift)).norm();
-    EXPECT_LT(err, 0.1) << f.pixel.transpose();
-    EXPECT_LT(r.reduction.rms_error, 3.0);
-    sq += err * err;
-  }
-  EXPECT_LT(std::sqrt(sq / s.features.size()), 0.05);
-}
-
-TEST(VisionAlignment, RecoversSubPixelShift) { expectRecovered({0.37, -0.61}); }
-
-TEST(VisionAlignment, RecoversShiftOfSeveralPixelsCoarseToFine) { expectRecovered({2.6, -1.9}); }
-
-// Gain and offset change the intensities, not where the patch is.
-TEST(VisionAlignment, BrightnessChangeDoesNotMoveTheEstimate) {
-  const Eigen::Vector2d shift(-0.42, 0.28);
-  const Scene plain = makeScene(shift);
-  const Scene lit = makeScene(shift, 0.7, 25.0);
-  ASSERT_EQ(plain.features.size(), lit.features.size());
-  for (size_t i = 0; i < plain.features.size(); ++i) {
-    const DetectedFeature& f = plain.features[i];
-    const AlignmentResult a = alignPatch(plain.cur, f.patch, f.pixel, kIdentity);
-    const AlignmentResult b = alignPatch(lit.cur, f.patch, f.pixel, kIdentity);
-    ASSERT_TRUE(a.converged && b.converged);
-    EXPECT_LT((b.pixel - (f.pixel + shift)).norm(), 0.1);
-    EXPECT_LT((b.pixel - a.pixel).norm(), 0.05);
-    EXPECT_NEAR(b.reduction.gain, 0.7, 0.03);
-  }
-}
 
 // b_red(c + delta) ~= b_red(c) - A_red delta on ROVIO's levels 1-2, on the features of a smooth,
 // low-contrast scene (Huber off: its weights would switch between the evaluations). The model is
@@ -87,7 +29,7 @@ TEST(VisionAlignment, BrightnessChangeDoesNotMoveTheEstimate) {
 // gain factor (0.8) fails.
 TEST(VisionPhotometric, NumericDerivativeOfBRedIsMinusARed) {
   const Eigen::Vector2d shift(0.3, 0.2);
-  const Scene s = makeScene(shift, 0.8, 10.0, true);
+  const ShiftedScene s = shiftedScene(shift, 0.8, 10.0, true);
   EXPECT_GE(s.features.size(), 15u);
   PhotometricOptions opt;
   opt.use_huber = false;
@@ -112,7 +54,7 @@ TEST(VisionPhotometric, NumericDerivativeOfBRedIsMinusARed) {
 // The first Gauss-Newton step A_red^-1 b_red points at the true match.
 TEST(VisionPhotometric, ReducedSystemPredictsTheCorrection) {
   const Eigen::Vector2d shift(0.25, -0.3);
-  const Scene s = makeScene(shift);
+  const ShiftedScene s = shiftedScene(shift);
   for (const DetectedFeature& f : s.features) {
     const PhotometricReduction r = reducePhotometric(s.cur, f.patch, f.pixel, kIdentity);
     ASSERT_TRUE(r.valid);
@@ -122,36 +64,8 @@ TEST(VisionPhotometric, ReducedSystemPredictsTheCorrection) {
   }
 }
 
-// A warp that scales the reference by 1.2 is undone by passing that warp.
-TEST(VisionPhotometric, WarpedAlignment) {
-  const rvio::test::BlobTexture tex(7, 360, 280);
-  ImagePyramid ref, cur;
-  ref.build(tex.render(), 4);
-  // zoom the texture by 1.2 about (180, 140): render with blobs moved, sizes unchanged is not a
-  // zoom, so use cv::warpAffine of the rendered image instead
-  cv::Mat zoomed;
-  cv::Mat m = (cv::Mat_<double>(2, 3) << 1.2, 0, 180 - 1.2 * 180, 0, 1.2, 140 - 1.2 * 140);
-  cv::warpAffine(tex.render(), zoomed, m, cv::Size(360, 280), cv::INTER_CUBIC);
-  cur.build(zoomed, 4);
-  DetectorOptions opt;
-  opt.bucket_radius_px = 30.0;
-  const std::vector<DetectedFeature> feats = detectFeatures(ref, {}, 30, opt);
-  const Eigen::Matrix2d warp = 1.2 * kIdentity;
-  int ok = 0, total = 0;
-  for (const DetectedFeature& f : feats) {
-    const Eigen::Vector2d truth =
-        Eigen::Vector2d(180, 140) + 1.2 * (f.pixel - Eigen::Vector2d(180, 140));
-    if ((truth - Eigen::Vector2d(180, 140)).norm() > 100) continue;
-    ++total;
-    const AlignmentResult r = alignPatch(cur, f.patch, truth + Eigen::Vector2d(0.6, -0.4), warp);
-    if (r.converged && (r.pixel - truth).norm() < 0.15) ++ok;
-  }
-  ASSERT_GE(total, 5);
-  EXPECT_GE(ok, total - 1);
-}
-
 TEST(VisionPhotometric, PatchErrorIgnoresOffsetAndSeesMisalignment) {
-  const Scene s = makeScene(Eigen::Vector2d::Zero(), 1.0, 20.0);
+  const ShiftedScene s = shiftedScene(Eigen::Vector2d::Zero(), 1.0, 20.0);
   for (const DetectedFeature& f : s.features) {
     const auto at_match = patchError(s.cur, f.patch, f.pixel, kIdentity, 1, 2);
     const auto off = patchError(s.cur, f.patch, f.pixel + Eigen::Vector2d(6, 0), kIdentity, 1, 2);
@@ -164,7 +78,7 @@ TEST(VisionPhotometric, PatchErrorIgnoresOffsetAndSeesMisalignment) {
 TEST(VisionPhotometric, PatchErrorIsTheRmsOfTheMeanFreeDifferencesPerLevel) {
   // patchError samples only intensities (no Jacobian rows): check it against the definition,
   // the current patch sampled by MultilevelPatch with the same (non-trivial) warp.
-  const Scene s = makeScene(Eigen::Vector2d(0.3, -0.2), 1.1, 5.0);
+  const ShiftedScene s = shiftedScene(Eigen::Vector2d(0.3, -0.2), 1.1, 5.0);
   Eigen::Matrix2d warp;
   warp << 1.05, 0.1, -0.08, 0.95;
   int checked = 0;
@@ -196,7 +110,7 @@ TEST(VisionPhotometric, PatchErrorIsTheRmsOfTheMeanFreeDifferencesPerLevel) {
 }
 
 TEST(VisionPhotometric, DiscriminativenessGivenTheMatchErrorEqualsTheFullTest) {
-  const Scene s = makeScene(Eigen::Vector2d(0.4, 0.1));
+  const ShiftedScene s = shiftedScene(Eigen::Vector2d(0.4, 0.1));
   int discriminative = 0;
   for (const DetectedFeature& f : s.features) {
     for (double step : {0.05, 2.0, 5.0}) {
@@ -218,7 +132,7 @@ TEST(VisionPhotometric, DiscriminativenessGivenTheMatchErrorEqualsTheFullTest) {
 // The test stops once its answer is known; that answer is the count over every probe, for any
 // min_count, ratio and probe order (probes off the image never count).
 TEST(VisionPhotometric, DiscriminativenessIsTheCountOverAllProbes) {
-  const Scene s = makeScene(Eigen::Vector2d(0.4, 0.1));
+  const ShiftedScene s = shiftedScene(Eigen::Vector2d(0.4, 0.1));
   int outcomes[2] = {0, 0};
   for (const DetectedFeature& f : s.features) {
     const std::vector<Eigen::Vector2d> probes = {f.pixel + Eigen::Vector2d(0.3, 0),
@@ -255,7 +169,7 @@ TEST(VisionPhotometric, DiscriminativenessIsTheCountOverAllProbes) {
 // A textured match is discriminative; on vertical stripes of period 8 px the probes one period
 // away along x and the probes along y look exactly like the match.
 TEST(VisionPhotometric, DiscriminativenessRejectsRepetitiveTexture) {
-  const Scene s = makeScene(Eigen::Vector2d::Zero());
+  const ShiftedScene s = shiftedScene(Eigen::Vector2d::Zero());
   const std::vector<Eigen::Vector2d> d = {{5, 0}, {-5, 0}, {0, 5}, {0, -5}};
   for (const DetectedFeature& f : s.features) {
     std::vector<Eigen::Vector2d> probes;
@@ -277,26 +191,6 @@ TEST(VisionPhotometric, DiscriminativenessRejectsRepetitiveTexture) {
                                                c + Eigen::Vector2d(0, 5),
                                                c - Eigen::Vector2d(0, 5)};
   EXPECT_FALSE(isDiscriminative(pyr, p, c, kIdentity, probes, 1, 2));
-}
-
-TEST(VisionAlignment, SeedsSpanTheLongAxesOfTheUncertainty) {
-  const Eigen::Vector2d c(100, 50);
-  // 2-sigma: 6 px and 4 px: one seed is enough
-  EXPECT_EQ(alignmentSeeds(c, Eigen::Vector2d(9, 4).asDiagonal()).size(), 1u);
-  // 2-sigma 30 px along x only: 3 seeds at -30, 0, +30 on x
-  const auto line = alignmentSeeds(c, Eigen::Vector2d(225, 4).asDiagonal());
-  ASSERT_EQ(line.size(), 3u);
-  EXPECT_EQ(line[0], c);
-  EXPECT_NEAR(std::abs((line[1] - c).x()), 30.0, 1e-9);
-  EXPECT_NEAR((line[1] + line[2] - 2 * c).norm(), 0.0, 1e-9);
-  // both axes wide, rotated 45 deg: a 3x3 grid, 2 per axis, centre first
-  const Eigen::Matrix2d r = Eigen::Rotation2Dd(M_PI / 4).toRotationMatrix();
-  const auto grid = alignmentSeeds(c, r * Eigen::Vector2d(400, 100).asDiagonal() * r.transpose());
-  ASSERT_EQ(grid.size(), 9u);
-  double max_dist = 0;
-  for (const auto& s : grid) max_dist = std::max(max_dist, (s - c).norm());
-  EXPECT_NEAR(max_dist, std::hypot(40.0, 20.0), 1e-9);
-  EXPECT_EQ(alignmentSeeds(c, Eigen::Matrix2d::Constant(NAN)).size(), 1u);
 }
 
 namespace {
@@ -338,7 +232,7 @@ void expectSameReduction(const PhotometricReduction& a, const PhotometricReducti
 // sums when all could, the sums of the sampled levels' rows when some left the image), to the
 // rounding of those sums; and the same call again gives the same bits.
 TEST(VisionPhotometric, PreparedReferenceMatchesAReferenceOfTheLevelsSampled) {
-  const Scene s = makeScene({0.8, -0.4}, 1.2, 5.0);
+  const ShiftedScene s = shiftedScene({0.8, -0.4}, 1.2, 5.0);
   const Eigen::Vector2d centre(180.0, 140.0);
   const MultilevelPatch patch = MultilevelPatch::extract(s.ref, centre, 3);
   ASSERT_TRUE(patch.isValidRange(0, 3));

@@ -1,4 +1,5 @@
-// Procedural, seeded test images for the vision unit tests (no renderer, no files).
+// Procedural, seeded test images for the vision unit tests (no renderer, no files), and a
+// reference/current pair of them with the features detected on the reference.
 #pragma once
 
 #include <Eigen/Core>
@@ -8,6 +9,8 @@
 #include <vector>
 
 #include "rvio/core/random.h"
+#include "rvio/estimator/vision/feature_detector.h"
+#include "rvio/estimator/vision/image_pyramid.h"
 
 namespace rvio::test {
 
@@ -75,5 +78,28 @@ class BlobTexture {
   int w_, h_;
   std::vector<Blob> blobs_;
 };
+
+/// A reference pyramid, the current one of the same texture shifted by `shift` (and re-lit) and
+/// up to 20 features detected on the reference.
+struct ShiftedScene {
+  estimator::vision::ImagePyramid ref, cur;
+  std::vector<estimator::vision::DetectedFeature> features;
+};
+
+/// The blob texture of seed 42 on 360 x 280 px (`smooth`: fewer, larger, fainter blobs).
+inline ShiftedScene shiftedScene(const Eigen::Vector2d& shift,
+                                 double gain = 1.0,
+                                 double offset = 0.0,
+                                 bool smooth = false) {
+  const BlobTexture tex =
+      smooth ? BlobTexture(42, 360, 280, 300, 6, 15, 0.3) : BlobTexture(42, 360, 280);
+  ShiftedScene s;
+  s.ref.build(tex.render(), 4);
+  s.cur.build(tex.render(shift, gain, offset), 4);
+  estimator::vision::DetectorOptions opt;
+  opt.bucket_radius_px = 40.0;  // a small image: pack the features closer than the default
+  s.features = estimator::vision::detectFeatures(s.ref, {}, 20, opt);
+  return s;
+}
 
 }  // namespace rvio::test
