@@ -1,3 +1,5 @@
+// Tests for estimator/src/vision/feature_detector.cpp: FAST candidates on known corners, the
+// bucketing, the valid radius, the per-cell pre-selection and the memoised candidates.
 #include <gtest/gtest.h>
 
 #include <cmath>

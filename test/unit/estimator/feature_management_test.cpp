@@ -1,3 +1,5 @@
+// Tests for estimator/src/vision/feature_management.cpp: which features are removed, when a
+// patch is refreshed, and a new feature's initial inverse distance.
 #include <gtest/gtest.h>
 
 #include <cmath>

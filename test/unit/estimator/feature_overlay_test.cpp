@@ -1,3 +1,4 @@
+// Tests for estimator/src/vision/feature_overlay.cpp: the markers of the feature overlay image.
 #include <gtest/gtest.h>
 
 #include <stdexcept>

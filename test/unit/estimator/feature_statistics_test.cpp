@@ -1,3 +1,5 @@
+// Tests for estimator/src/vision/feature_statistics.cpp: a feature's tracking statistics and
+// when they remove it.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// tools/plot_run.py on a fixture run folder: the three figures exist, and missing inputs are
-// skipped.
+// Tests for eval/src/plots.cpp: tools/plot_run.py on a fixture run folder: the three figures exist,
+// and missing inputs are skipped.
 #include <gtest/gtest.h>
 
 #include <cmath>

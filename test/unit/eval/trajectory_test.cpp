@@ -1,3 +1,4 @@
+// Tests for eval/src/trajectory.cpp: the TUM file format, its round trip and its errors.
 #include <gtest/gtest.h>
 
 #include <cmath>

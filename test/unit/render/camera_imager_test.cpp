@@ -1,5 +1,5 @@
-// The rendered camera: projection and depth against the intrinsics, determinism, darkness and
-// the onboard light, fog contrast against Koschmieder's law.
+// Tests for sim/src/render/camera_imager.cpp, the rendered camera: projection and depth against the
+// intrinsics, determinism, darkness and the onboard light, fog contrast against Koschmieder's law.
 #include <gtest/gtest.h>
 
 #include <cmath>

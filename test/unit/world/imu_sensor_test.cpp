@@ -1,5 +1,6 @@
-// The simulated IMU against ground truth on a real flight, noise off: the specific force is
-// R_IBᵀ(a_I − g_I) and the gyro the body rate, checked against MuJoCo's own accelerometer and gyro.
+// Tests for sim/src/world/imu_sensor.cpp: the simulated IMU against ground truth on a real flight,
+// noise off: the specific force is R_IBᵀ(a_I − g_I) and the gyro the body rate, checked against
+// MuJoCo's own accelerometer and gyro.
 #include <gtest/gtest.h>
 
 #include "rvio/core/conventions.h"
