@@ -30,7 +30,7 @@ double polylineLength(const std::string& file) {
 }
 
 // A paper scenario file: its waypoint path's length bounds and the expected status of each
-// configuration.
+// configuration (the short scenarios are named after them).
 struct PaperScenario {
   const char* name;
   double min_m, max_m;
@@ -49,6 +49,10 @@ const PaperScenario kPaperScenarios[] = {
     {"field1", 1230, 1300, "failed", "ok", "ok", "ok"},
     {"field2", 1230, 1300, "failed", "ok", "ok", "ok"},
 };
+
+std::string paperName(const ::testing::TestParamInfo<PaperScenario>& info) {
+  return info.param.name;
+}
 
 class PaperScenarioFile : public ::testing::TestWithParam<PaperScenario> {};
 
@@ -83,9 +87,7 @@ TEST_P(PaperScenarioFile, HasValidExpectations) {
 INSTANTIATE_TEST_SUITE_P(TenPaperScenarios,
                          PaperScenarioFile,
                          ::testing::ValuesIn(kPaperScenarios),
-                         [](const ::testing::TestParamInfo<PaperScenario>& info) {
-                           return std::string(info.param.name);
-                         });
+                         paperName);
 
 TEST(ScenarioFiles, ConditionsReachTheSensors) {
   const Scenario dark1 = loadScenario(kDir + "indoor_dark1.yaml");
@@ -136,10 +138,10 @@ namespace {
 // scenarios/short/: the ten sequences cut down for the ctest scenario tests
 // (test/scenario/short_scenarios_test.cpp): same scene and conditions, 20-60 s of flight, and an
 // expected outcome that can fail (every configuration ok with bounds, or failed).
-class ShortScenarioFile : public ::testing::TestWithParam<const char*> {};
+class ShortScenarioFile : public ::testing::TestWithParam<PaperScenario> {};
 
 TEST_P(ShortScenarioFile, HasTheSceneAndConditionsOfItsSequence) {
-  const char* paper = GetParam();
+  const char* paper = GetParam().name;
   const std::string name = std::string(paper) + "_short";
   const std::string file = kDir + "short/" + name + ".yaml";
   SCOPED_TRACE(file);
@@ -181,17 +183,8 @@ TEST_P(ShortScenarioFile, HasTheSceneAndConditionsOfItsSequence) {
 
 INSTANTIATE_TEST_SUITE_P(TenShortScenarios,
                          ShortScenarioFile,
-                         ::testing::Values("forest1",
-                                           "forest2",
-                                           "forest3",
-                                           "forest4",
-                                           "indoor_dark1",
-                                           "indoor_dark2",
-                                           "indoor_fog1",
-                                           "indoor_fog2",
-                                           "field1",
-                                           "field2"),
-                         [](const auto& info) { return std::string(info.param); });
+                         ::testing::ValuesIn(kPaperScenarios),
+                         paperName);
 
 }  // namespace
 }  // namespace rvio::sim
