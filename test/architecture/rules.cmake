@@ -35,7 +35,7 @@ set(RVIO_LINKS_sensors core config)
 
 # A dataset carries the estimator settings of its recording (the radar prior, the overrides file).
 set(RVIO_FILES_stream sim/include/rvio/sim/stream sim/src/stream)
-set(RVIO_INCLUDES_stream rvio/core/ rvio/config/ rvio/sensors/ rvio/estimator/radar/odometry_overrides.h
+set(RVIO_INCLUDES_stream rvio/core/ rvio/config/ rvio/sensors/ rvio/estimator/odometry_overrides.h
     rvio/sim/stream/)
 set(RVIO_LINKS_stream core config sensors estimator)
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "rvio/core/conventions.h"
-#include "rvio/estimator/estimator.h"
+#include "rvio/estimator/odometry.h"
 
 using namespace rvio::estimator;
 
@@ -47,7 +47,7 @@ Result run(int features, const cv::Mat& texture) {
   Eigen::Matrix3d r_bc;
   r_bc << 0, 0, 1, -1, 0, 0, 0, -1, 0;
   cfg.filter.camera.q_BS = Quat(r_bc);
-  Estimator est(cfg);
+  Odometry est(OdometryConfig::preset("vio", cfg));
   const rvio::PinholeIntrinsics& k = cfg.camera;
   Eigen::Matrix3d kmat;
   kmat << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1;

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "option_checks.h"
-#include "rvio/estimator/radar/odometry_overrides.h"
+#include "rvio/estimator/odometry_overrides.h"
 #include "rvio/eval/plots.h"
 
 namespace rvio::tools {
@@ -94,7 +94,7 @@ const char* const kEstimatorConfigHelp =
 
 sim::EstimatorSettings estimatorSettings(const EstimatorArgs& args, sim::EstimatorSettings base) {
   if (args.estimator_config) {
-    base.overrides = estimator::radar::loadOdometryOverrides(*args.estimator_config);
+    base.overrides = estimator::loadOdometryOverrides(*args.estimator_config);
   }
   if (args.radar_prior_error_deg) {
     base.radar_rotation_prior_error_deg = *parseRotationVector(*args.radar_prior_error_deg);

@@ -26,7 +26,7 @@ std::optional<process::Child> start(RunJob& job, const std::string& exe,
   argv.insert(argv.end(), run_args.begin(), run_args.end());
   job.started = true;
   try {
-    return process::spawn(argv, {process::Output::toFile(job.log_file)});
+    return process::spawn(argv, {process::Output::toFile(job.log_file), ""});
   } catch (const std::runtime_error& e) {
     job.done = true;
     job.exit_code = 127;

@@ -1,5 +1,5 @@
-// The estimator facade (rvio/estimator/estimator.h) on the message stream: one Estimator per
-// configuration, fed every message, its outputs collected as the configuration's trajectory.
+// Odometry (rvio/estimator/odometry.h) on the message stream: one per configuration, fed every
+// message, its outputs collected as the configuration's trajectory.
 #include "estimator_run.h"
 
 #include <algorithm>
@@ -10,10 +10,9 @@
 #include <optional>
 #include <stdexcept>
 
-#include "rvio/estimator/estimator.h"
 #include "rvio/estimator/feature_image.h"
-#include "rvio/estimator/radar/configurations.h"
-#include "rvio/estimator/radar/odometry_overrides.h"
+#include "rvio/estimator/odometry.h"
+#include "rvio/estimator/odometry_overrides.h"
 
 namespace rvio::sim {
 namespace {
@@ -30,16 +29,10 @@ std::map<std::string, int64_t> rejectedCounts(const estimator::Health& h) {
 
 class EstimatorRun : public ConfigurationRun {
  public:
-  EstimatorRun(const std::string& name, const estimator::EstimatorConfig& config)
-      : name_(name), estimator_(config) {}
-
-  /// The radar part of the configuration (rvio/estimator/radar/configurations.h), with every
-  /// fused scan recorded for the run folder's radar-update figure.
-  void attachRadar(const estimator::radar::RadarFusionConfig& fusion_config,
-                   const SensorExtrinsics& radar_prior) {
-    fusion_ = std::make_shared<estimator::radar::RadarFusion>(fusion_config, radar_prior);
-    estimator::radar::attachRadarFusion(
-        estimator_, fusion_,
+  EstimatorRun(const std::string& name, const estimator::OdometryConfig& config)
+      : name_(name), odometry_(config) {
+    // every fused scan recorded for the run folder's radar-update figure
+    odometry_.setRadarScanObserver(
         [this](const RadarScan& scan, const estimator::radar::RadarScanReport& report) {
           eval::RadarUpdateRecord record;
           record.t_ns = scan.t_ns;
@@ -54,43 +47,43 @@ class EstimatorRun : public ConfigurationRun {
   }
 
   void onImu(const ImuSample& m) override {
-    estimator_.addImu(m);
+    odometry_.addImu(m);
     drain();
   }
   void onImage(const Image& m) override {
     if (!feature_dir_.empty()) pending_images_.push_back(m);
-    estimator_.addImage(m);
+    odometry_.addImage(m);
     drain();
   }
   void saveFeatureImages(const std::string& dir) override {
-    if (!estimator_.config().vision.enabled) return;
+    if (!odometry_.config().estimator.vision.enabled) return;
     std::filesystem::create_directories(dir);
     feature_dir_ = dir;
   }
   void sharePyramids(std::shared_ptr<SharedPyramids> pyramids) override {
-    if (!estimator_.config().vision.enabled || !pyramids) return;
-    estimator_.setPyramidSource([pyramids](const Image& image, int levels) {
+    if (!odometry_.config().estimator.vision.enabled || !pyramids) return;
+    odometry_.setPyramidSource([pyramids](const Image& image, int levels) {
       return pyramids->get(image, levels);
     });
   }
   void onRadar(const RadarScan& m) override {
-    estimator_.addRadar(m);
+    odometry_.addRadar(m);
     drain();
   }
   eval::ConfigurationOutput output() const override {
     eval::ConfigurationOutput out;
     out.name = name_;
     out.estimate = poses_;
-    out.estimator_reported_divergence = estimator_.health().diverged;
+    out.estimator_reported_divergence = odometry_.health().diverged;
     out.radar_updates = updates_;
     out.radar_extrinsic = extrinsics_;
-    out.rejected = rejectedCounts(estimator_.health());
+    out.rejected = rejectedCounts(odometry_.health());
     return out;
   }
 
  private:
   void drain() {
-    for (const estimator::EstimatorOutput& o : estimator_.takeOutputs()) {
+    for (const estimator::EstimatorOutput& o : odometry_.takeOutputs()) {
       if (!feature_dir_.empty() && o.source == estimator::EstimatorOutput::Source::kImage) {
         writeFeatureImage(o);
       }
@@ -100,7 +93,7 @@ class EstimatorRun : public ConfigurationRun {
       p.p_IB_I = o.p_IB_I;
       p.q_IB = o.q_IB;
       poses_.push_back(p);
-      if (o.radar && fusion_ && fusion_->config().estimate_extrinsics &&
+      if (o.radar && estimatesRadarExtrinsics() &&
           (extrinsics_.empty() || o.t_ns - extrinsics_.back().t_ns >= 100'000'000)) {
         eval::ExtrinsicRecord e;  // at most 10 Hz
         e.t_ns = o.t_ns;
@@ -109,6 +102,11 @@ class EstimatorRun : public ConfigurationRun {
         extrinsics_.push_back(e);
       }
     }
+  }
+
+  bool estimatesRadarExtrinsics() const {
+    const estimator::radar::RadarFusionConfig& radar = odometry_.config().radar;
+    return radar.mode != estimator::radar::RadarMode::kOff && radar.estimate_extrinsics;
   }
 
   // The image an output was computed from (images wait in pending_images_ until processed).
@@ -125,22 +123,21 @@ class EstimatorRun : public ConfigurationRun {
   }
 
   std::string name_;
-  estimator::Estimator estimator_;
+  estimator::Odometry odometry_;
   std::string feature_dir_;  // empty: no feature images
   std::deque<Image> pending_images_;
   estimator::FeatureImageDrawer feature_drawer_;
   eval::Trajectory poses_;
-  std::shared_ptr<estimator::radar::RadarFusion> fusion_;
   std::vector<eval::RadarUpdateRecord> updates_;
   std::vector<eval::ExtrinsicRecord> extrinsics_;
 };
 
 }  // namespace
 
-estimator::radar::OdometryConfig harnessOdometryConfig(const std::string& name,
+estimator::OdometryConfig harnessOdometryConfig(const std::string& name,
                                                        const DatasetCalibration& calibration,
                                                        const EstimatorSettings& settings) {
-  estimator::radar::OdometryConfig config = estimator::radar::OdometryConfig::preset(name);
+  estimator::OdometryConfig config = estimator::OdometryConfig::preset(name);
   if (calibration.camera) config.estimator.camera = *calibration.camera;
   config.estimator.filter.camera = calibration.T_BC;
   config.estimator.filter.radar = radarPrior(calibration.T_BR, settings);
@@ -153,20 +150,16 @@ estimator::radar::OdometryConfig harnessOdometryConfig(const std::string& name,
     // the recovery's aliasing guard needs the radar's Doppler limit
     config.radar.doppler.max_unambiguous_speed_mps = calibration.radar->v_max_mps;
   }
-  estimator::radar::applyOdometryOverrides(settings.overrides, config);
+  estimator::applyOdometryOverrides(settings.overrides, config);
   return config;
 }
 
 std::unique_ptr<ConfigurationRun> makeEstimatorRun(const std::string& name,
                                                    const DatasetCalibration& calibration,
                                                    const EstimatorSettings& settings) {
-  const estimator::radar::OdometryConfig config =
+  const estimator::OdometryConfig config =
       harnessOdometryConfig(name, calibration, settings);
-  auto run = std::make_unique<EstimatorRun>(name, config.estimator);
-  if (config.radar.mode != estimator::radar::RadarMode::kOff) {
-    run->attachRadar(config.radar, config.estimator.filter.radar);
-  }
-  return run;
+  return std::make_unique<EstimatorRun>(name, config);
 }
 
 }  // namespace rvio::sim

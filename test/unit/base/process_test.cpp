@@ -59,7 +59,7 @@ TEST(Process, CapturesStdoutAndStderrInOrder) {
 
 TEST(Process, PollDrainsACapturedChildSoItNeverBlocksOnAFullPipe) {
   // 1 MB: far more than a pipe holds (64 KiB), so the child ends only if poll() reads
-  Child c = spawn({"head", "-c", "1000000", "/dev/zero"}, {Output::capture()});
+  Child c = spawn({"head", "-c", "1000000", "/dev/zero"}, {Output::capture(), ""});
   EXPECT_EQ(pollUntilDone(c), 0);
   EXPECT_EQ(c.output().size(), 1000000u);
 }
@@ -68,13 +68,13 @@ TEST(Process, OutputToALogFile) {
   fs::create_directories(kTmp);
   const fs::path log = kTmp / "child.log";
   std::ofstream(log) << "an older, longer log that must not survive\n";
-  Child c = spawn({"sh", "-c", "echo to-out; echo to-err >&2; exit 3"}, {Output::toFile(log)});
+  Child c = spawn({"sh", "-c", "echo to-out; echo to-err >&2; exit 3"}, {Output::toFile(log), ""});
   EXPECT_EQ(pollUntilDone(c), 3);
   EXPECT_EQ(readFile(log), "to-out\nto-err\n");  // truncated, then both streams
   EXPECT_TRUE(c.output().empty());
 
   try {
-    spawn({"true"}, {Output::toFile((kTmp / "no_such_folder" / "x.log").string())});
+    spawn({"true"}, {Output::toFile((kTmp / "no_such_folder" / "x.log").string()), ""});
     ADD_FAILURE() << "no error for a log file that cannot be written";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_folder/x.log cannot be written"),

@@ -1,7 +1,7 @@
-// The four configurations by name through the Estimator facade: preset settings, YAML, and a
+// The four configurations by name through Odometry: preset settings, YAML, and a
 // synthetic radar-inertial stream fed as messages (rio fuses it, vio ignores the radar, rrxio
 // fuses velocities, radvio's depth hook is installed).
-#include "rvio/estimator/radar/configurations.h"
+#include "rvio/estimator/odometry.h"
 
 #include <gtest/gtest.h>
 
@@ -70,36 +70,36 @@ StreamResult feed(const std::string& name, double duration_s) {
   test::SyntheticRadarInertial world(31);
   OdometryConfig config = OdometryConfig::preset(name);
   config.estimator.filter.radar = world.radar;
-  Odometry odo = makeOdometry(config);
+  Odometry odo(config);
   const uint64_t n_imu = static_cast<uint64_t>(duration_s * world.imu_rate_hz);
   uint64_t next_scan = 1;
   StreamResult out;
   Eigen::Vector3d last = world.position(0.0);
   for (uint64_t k = 0; k <= n_imu; ++k) {
     const ImuSample s = world.imu(k);
-    odo.estimator.addImu(s);
+    odo.addImu(s);
     // a scan is delivered once its frame has ended (stamp + chirp)
     while (true) {
       const RadarScan scan = world.scan(next_scan);
       if (scan.t_ns + scan.chirp_duration_ns > s.t_ns) break;
-      odo.estimator.addRadar(scan);
+      odo.addRadar(scan);
       ++next_scan;
     }
     const double t = nsToSeconds(s.t_ns);
     out.path_m += (world.position(t) - last).norm();
     last = world.position(t);
   }
-  const auto& est = odo.estimator.latest();
+  const auto& est = odo.latest();
   EXPECT_TRUE(est.has_value());
   if (est) out.error_m = (est->p_IB_I - world.position(nsToSeconds(est->t_ns))).norm();
-  out.health = odo.estimator.health();
-  out.radar = odo.radar->counters();
+  out.health = odo.health();
+  out.radar = odo.radarUpdate().counters();
   return out;
 }
 
 TEST(Configurations, RioThroughTheFacadeKeepsDriftSmall) {
   const StreamResult r = feed("rio", 40.0);
-  std::printf("rio via Estimator: path %.1f m, error %.3f m, scans processed %ld\n",
+  std::printf("rio via Odometry: path %.1f m, error %.3f m, scans processed %ld\n",
               r.path_m,
               r.error_m,
               static_cast<long>(r.health.radar_processed));

@@ -1,5 +1,5 @@
-// The Estimator facade: time ordering, rejected inputs counted, divergence flag, determinism of
-// two side-by-side estimators, a stationary rig staying still, configuration from YAML.
+// Odometry: time ordering, rejected inputs counted, divergence flag, determinism of two
+// side-by-side odometries, a stationary rig staying still, configuration from YAML.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -7,7 +7,7 @@
 #include <map>
 #include <opencv2/core.hpp>
 
-#include "rvio/estimator/estimator.h"
+#include "rvio/estimator/odometry.h"
 #include "rvio/estimator/vision/image_pyramid.h"
 #include "support/synthetic_scene.h"
 
@@ -42,19 +42,19 @@ cv::Mat stillView(const EstimatorConfig& cfg) {
 
 /// 1.5 s of the wobble over the plane (IMU at 200 Hz, images at 20 Hz from the camera of `cfg`),
 /// every message to each estimator in turn, all of them given the same image. Returns the images.
-int flyWobble(const EstimatorConfig& cfg, std::initializer_list<Estimator*> estimators) {
+int flyWobble(const EstimatorConfig& cfg, std::initializer_list<Odometry*> estimators) {
   const rvio::test::WobbleTrajectory traj;
   const rvio::test::PlaneScene scene;
   int images = 0;
   for (int k = 0; k <= 300; ++k) {
     const rvio::TimeNs t = secondsToNs(0.005 * k);
-    for (Estimator* e : estimators) e->addImu(traj.imu(t));
+    for (Odometry* e : estimators) e->addImu(traj.imu(t));
     if (k % 10 == 0 && k > 0) {
       const rvio::test::TrajectoryPoint s = traj.at(rvio::nsToSeconds(t));
       const rvio::SensorExtrinsics& cam = cfg.filter.camera;
       const cv::Mat img =
           scene.render(cfg.camera, s.q_IB * cam.q_BS, s.p_IB_I + s.q_IB * cam.p_BS_B);
-      for (Estimator* e : estimators) e->addImage(rvio::Image{t, img});
+      for (Odometry* e : estimators) e->addImage(rvio::Image{t, img});
       ++images;
     }
   }
@@ -63,8 +63,8 @@ int flyWobble(const EstimatorConfig& cfg, std::initializer_list<Estimator*> esti
 
 }  // namespace
 
-TEST(Estimator, RejectsAndCountsBadImuSamples) {
-  Estimator est(smallConfig());
+TEST(Odometry, RejectsAndCountsBadImuSamples) {
+  Odometry est(OdometryConfig::preset("vio", smallConfig()));
   EXPECT_TRUE(est.addImu(still(secondsToNs(1.0))));
   EXPECT_FALSE(est.addImu(still(secondsToNs(1.0))));  // duplicate
   EXPECT_FALSE(est.addImu(still(secondsToNs(0.5))));  // out of order
@@ -82,10 +82,10 @@ TEST(Estimator, RejectsAndCountsBadImuSamples) {
   EXPECT_EQ(h.imu_samples, 2);
 }
 
-TEST(Estimator, RejectsAndCountsBadImages) {
+TEST(Odometry, RejectsAndCountsBadImages) {
   EstimatorConfig cfg = smallConfig();
   cfg.max_measurement_latency_s = 0.1;
-  Estimator est(cfg);
+  Odometry est(OdometryConfig::preset("vio", cfg));
   // Before the first IMU sample: nothing to anchor it.
   EXPECT_FALSE(est.addImage(rvio::Image{secondsToNs(0.01), stillView(cfg)}));
   // IMU to 0.5 s: the IMU-only propagation lags 0.1 s here, so the state is at 0.4 s.
@@ -109,10 +109,10 @@ TEST(Estimator, RejectsAndCountsBadImages) {
   EXPECT_GT(h.features_active, 5);
 }
 
-TEST(Estimator, RadarWithoutHandlerIsCountedAndBadScansRejected) {
+TEST(Odometry, VioIgnoresRadarScansAndEveryConfigurationRejectsBadOnes) {
   EstimatorConfig cfg = smallConfig();
   cfg.max_measurement_latency_s = 0.1;
-  Estimator est(cfg);
+  Odometry est(OdometryConfig::preset("vio", cfg));
   for (int k = 0; k <= 100; ++k) est.addImu(still(secondsToNs(0.005 * k)));
   rvio::RadarScan scan;
   scan.t_ns = secondsToNs(0.45);
@@ -129,39 +129,46 @@ TEST(Estimator, RadarWithoutHandlerIsCountedAndBadScansRejected) {
   EXPECT_EQ(est.health().radar_ignored, 1);
   EXPECT_EQ(est.health().radar_invalid, 1);
   EXPECT_EQ(est.health().radar_late, 1);
-  // A handler sees the state at the mid-chirp time.
+  EXPECT_EQ(est.health().radar_processed, 0);
+}
+
+TEST(Odometry, TheRadarUpdateSeesTheStateAtTheMidChirpTime) {
+  EstimatorConfig cfg = smallConfig();
+  cfg.max_measurement_latency_s = 0.1;
+  Odometry est(OdometryConfig::preset("rio", cfg));
+  for (int k = 0; k <= 120; ++k) est.addImu(still(secondsToNs(0.005 * k)));
   rvio::TimeNs seen = 0;
-  est.setRadarHandler([&](Filter& f, const ImuBuffer&, const rvio::RadarScan&, Health&) {
-    seen = f.state().t_ns;
-    return true;
+  int scans = 0;
+  est.setRadarScanObserver([&](const rvio::RadarScan&, const radar::RadarScanReport& report) {
+    seen = est.filter().state().t_ns;
+    scans += report.processed ? 1 : 0;
   });
+  rvio::RadarScan scan;
   scan.t_ns = secondsToNs(0.55);
   scan.chirp_duration_ns = secondsToNs(0.02);
+  for (int i = 0; i < 8; ++i) {  // a still rig: zero radial speed on every bearing
+    scan.points.push_back({Vec3(3.0, -1.5 + 0.4 * i, 0.3 * (i % 3) - 0.3), 0.0, 20.0});
+  }
   EXPECT_TRUE(est.addRadar(scan));
-  est.addImu(still(secondsToNs(0.6)));
+  est.addImu(still(secondsToNs(0.65)));
   EXPECT_EQ(seen, secondsToNs(0.56));
+  EXPECT_EQ(scans, 1);
+  EXPECT_EQ(est.health().radar_ignored, 0);
   EXPECT_EQ(est.health().radar_processed, 1);
 }
 
-TEST(Estimator, IndefiniteCovarianceWithPositiveDiagonalIsRepaired) {
+TEST(Odometry, IndefiniteCovarianceWithPositiveDiagonalIsRepaired) {
   EstimatorConfig cfg = smallConfig();
   cfg.max_measurement_latency_s = 0.1;
-  Estimator est(cfg);
+  Odometry est(OdometryConfig::preset("vio", cfg));
   for (int k = 0; k <= 100; ++k) est.addImu(still(secondsToNs(0.005 * k)));
-  // An update that leaves the x and y velocity "correlated" at 1.5: the diagonal stays positive,
-  // the 2x2 block's eigenvalues are σ²(1 ± 1.5), one of them negative.
-  est.setRadarHandler([](Filter& f, const ImuBuffer&, const rvio::RadarScan&, Health&) {
-    MatX& P = f.state().P;
-    const int v = StateLayout::kVel;
-    const double cross = 1.5 * std::sqrt(P(v, v) * P(v + 1, v + 1));
-    P(v, v + 1) = P(v + 1, v) = cross;
-    return true;
-  });
-  rvio::RadarScan scan;
-  scan.t_ns = secondsToNs(0.45);
-  scan.points.push_back({Vec3(3, 0, 0), -0.1, 10.0});
-  EXPECT_TRUE(est.addRadar(scan));
-  est.addImu(still(secondsToNs(0.5)));
+  // Leave the x and y velocity "correlated" at 1.5: the diagonal stays positive, the 2x2 block's
+  // eigenvalues are σ²(1 ± 1.5), one of them negative; the next IMU-only step's guard repairs it.
+  MatX& P = est.filter().state().P;
+  const int v = StateLayout::kVel;
+  const double cross = 1.5 * std::sqrt(P(v, v) * P(v + 1, v + 1));
+  P(v, v + 1) = P(v + 1, v) = cross;
+  est.addImu(still(secondsToNs(0.6)));
   EXPECT_EQ(est.health().non_pd_repairs, 1);
   EXPECT_FALSE(est.health().diverged);
   ASSERT_TRUE(est.latest());
@@ -169,8 +176,8 @@ TEST(Estimator, IndefiniteCovarianceWithPositiveDiagonalIsRepaired) {
   EXPECT_GE(es.eigenvalues().minCoeff(), -1e-12 * est.latest()->covariance.diagonal().maxCoeff());
 }
 
-TEST(Estimator, DivergenceSetsTheFlagAndOutputsStayFinite) {
-  Estimator est(smallConfig());
+TEST(Odometry, DivergenceSetsTheFlagAndOutputsStayFinite) {
+  Odometry est(OdometryConfig::preset("vio", smallConfig()));
   for (int k = 0; k <= 2000; ++k) {
     rvio::ImuSample s = still(secondsToNs(0.005 * k));
     if (k > 100) s.acc_B.x() = 500.0;  // 50 g: the speed limit is passed within a second
@@ -185,9 +192,9 @@ TEST(Estimator, DivergenceSetsTheFlagAndOutputsStayFinite) {
   for (const EstimatorOutput& o : est.takeOutputs()) EXPECT_TRUE(o.v_B.allFinite());
 }
 
-TEST(Estimator, StationaryRigWithImagesStaysStill) {
+TEST(Odometry, StationaryRigWithImagesStaysStill) {
   const EstimatorConfig cfg = smallConfig();
-  Estimator est(cfg);
+  Odometry est(OdometryConfig::preset("vio", cfg));
   const cv::Mat view = stillView(cfg);
   for (int k = 0; k <= 1000; ++k) {  // 5 s at 200 Hz, images at 20 Hz
     const rvio::TimeNs t = secondsToNs(0.005 * k);
@@ -202,11 +209,11 @@ TEST(Estimator, StationaryRigWithImagesStaysStill) {
   EXPECT_FALSE(o.health.diverged);
 }
 
-TEST(Estimator, TwoEstimatorsSideBySideAreIndependentAndDeterministic) {
+TEST(Odometry, TwoEstimatorsSideBySideAreIndependentAndDeterministic) {
   EstimatorConfig cfg = smallConfig();
-  Estimator a(cfg), b(cfg);
+  Odometry a(OdometryConfig::preset("vio", cfg)), b(OdometryConfig::preset("vio", cfg));
   cfg.filter.max_features = 5;
-  Estimator c(cfg);
+  Odometry c(OdometryConfig::preset("vio", cfg));
   flyWobble(cfg, {&a, &b, &c});
   ASSERT_TRUE(a.latest() && b.latest() && c.latest());
   EXPECT_EQ(a.latest()->p_IB_I, b.latest()->p_IB_I);
@@ -265,12 +272,12 @@ TEST(EstimatorConfig, ReadsYamlAndReportsEveryProblem) {
 TEST(EstimatorConfig, InvalidStructIsRejectedByTheConstructor) {
   EstimatorConfig c;
   c.vision.max_level = 7;
-  EXPECT_THROW(Estimator{c}, std::invalid_argument);
+  EXPECT_THROW(Odometry{OdometryConfig::preset("vio", c)}, std::invalid_argument);
 }
 
-TEST(Estimator, ImagesBehindTheImuWithinTheLatencyAreProcessedInOrder) {
+TEST(Odometry, ImagesBehindTheImuWithinTheLatencyAreProcessedInOrder) {
   const EstimatorConfig cfg = smallConfig();  // max_measurement_latency_s = 0.5
-  Estimator est(cfg);
+  Odometry est(OdometryConfig::preset("vio", cfg));
   for (int k = 0; k <= 200; ++k) est.addImu(still(secondsToNs(0.005 * k)));  // to 1.0 s
   EXPECT_TRUE(est.addImage(rvio::Image{secondsToNs(0.7), stillView(cfg)}));
   EXPECT_TRUE(est.addImage(rvio::Image{secondsToNs(0.75), stillView(cfg)}));
@@ -283,12 +290,12 @@ TEST(Estimator, ImagesBehindTheImuWithinTheLatencyAreProcessedInOrder) {
   EXPECT_EQ(out.back().source, EstimatorOutput::Source::kImage);
 }
 
-TEST(Estimator, AnImageIsBlackOnlyIfAllItsPixelsAreWithinOne) {
+TEST(Odometry, AnImageIsBlackOnlyIfAllItsPixelsAreWithinOne) {
   // The contrast check stops at the first row that shows max − min ≥ 2; it must still see a
   // difference in the very last pixel and still call a ±1 image black.
   EstimatorConfig cfg = smallConfig();
   cfg.vision.enabled = false;
-  Estimator est(cfg);
+  Odometry est(OdometryConfig::preset("vio", cfg));
   for (int k = 0; k <= 200; ++k) est.addImu(still(secondsToNs(0.005 * k)));
   cv::Mat flat(240, 320, CV_8UC1, cv::Scalar(100));
   flat.at<uchar>(0, 0) = 101;
@@ -300,12 +307,13 @@ TEST(Estimator, AnImageIsBlackOnlyIfAllItsPixelsAreWithinOne) {
   EXPECT_EQ(est.health().images_processed, 1);
 }
 
-TEST(Estimator, AnImageWaitingForTheImuIsCopiedSoTheCallerMayReuseItsBuffer) {
+TEST(Odometry, AnImageWaitingForTheImuIsCopiedSoTheCallerMayReuseItsBuffer) {
   // An image ahead of the IMU waits in the estimator; the caller then overwrites its buffer.
   // The estimates must be those of a caller that left the buffer alone.
   const EstimatorConfig cfg = smallConfig();
-  Estimator kept(cfg), reused(cfg);
-  for (Estimator* e : {&kept, &reused}) {
+  const OdometryConfig vio = OdometryConfig::preset("vio", cfg);
+  Odometry kept(vio), reused(vio);
+  for (Odometry* e : {&kept, &reused}) {
     for (int k = 0; k <= 100; ++k) e->addImu(still(secondsToNs(0.005 * k)));  // to 0.5 s
   }
   const cv::Mat view = stillView(cfg);
@@ -314,7 +322,7 @@ TEST(Estimator, AnImageWaitingForTheImuIsCopiedSoTheCallerMayReuseItsBuffer) {
   EXPECT_TRUE(reused.addImage(rvio::Image{secondsToNs(0.52), buffer}));
   EXPECT_EQ(reused.health().images_processed, 0);  // still waiting
   buffer.setTo(cv::Scalar(0));
-  for (Estimator* e : {&kept, &reused}) {
+  for (Odometry* e : {&kept, &reused}) {
     for (int k = 101; k <= 120; ++k) e->addImu(still(secondsToNs(0.005 * k)));
   }
   EXPECT_EQ(reused.health().images_processed, 1);
@@ -325,9 +333,10 @@ TEST(Estimator, AnImageWaitingForTheImuIsCopiedSoTheCallerMayReuseItsBuffer) {
   EXPECT_EQ(reused.latest()->covariance, kept.latest()->covariance);
 }
 
-TEST(Estimator, EstimatorsSharingOnePyramidPerImageGiveTheEstimatesOfOneBuildingItsOwn) {
+TEST(Odometry, EstimatorsSharingOnePyramidPerImageGiveTheEstimatesOfOneBuildingItsOwn) {
   const EstimatorConfig cfg = smallConfig();
-  Estimator own(cfg), b(cfg), c(cfg);
+  const OdometryConfig vio = OdometryConfig::preset("vio", cfg);
+  Odometry own(vio), b(vio), c(vio);
   // the source: one pyramid per stamp, built by whichever estimator asks first
   std::map<rvio::TimeNs, std::shared_ptr<vision::ImagePyramid>> pyramids;
   int calls = 0;
@@ -347,25 +356,26 @@ TEST(Estimator, EstimatorsSharingOnePyramidPerImageGiveTheEstimatesOfOneBuilding
   EXPECT_EQ(static_cast<int>(pyramids.size()), images);
   ASSERT_TRUE(own.latest() && b.latest() && c.latest());
   EXPECT_GT(own.latest()->features.size(), 5u);
-  for (const Estimator* e : {&b, &c}) {
+  for (const Odometry* e : {&b, &c}) {
     EXPECT_EQ(e->latest()->p_IB_I, own.latest()->p_IB_I);
     EXPECT_EQ(e->latest()->q_IB.coeffs(), own.latest()->q_IB.coeffs());
     EXPECT_EQ(e->latest()->covariance, own.latest()->covariance);
   }
 }
 
-TEST(Estimator, APyramidOfAnotherImageFromTheSourceIsNotUsed) {
+TEST(Odometry, APyramidOfAnotherImageFromTheSourceIsNotUsed) {
   // A source giving the wrong image's pyramid (another buffer) or the wrong levels: the estimator
   // builds its own, so the estimates do not change.
   const EstimatorConfig cfg = smallConfig();
-  Estimator own(cfg), fooled(cfg);
+  const OdometryConfig vio = OdometryConfig::preset("vio", cfg);
+  Odometry own(vio), fooled(vio);
   const cv::Mat other = stillView(cfg).clone();
   fooled.setPyramidSource([&](const rvio::Image&, int levels) {
     auto p = std::make_shared<vision::ImagePyramid>();
     p->build(cv::Mat(other.size(), CV_8UC1, cv::Scalar(9)), levels);
     return std::shared_ptr<const vision::ImagePyramid>(p);
   });
-  for (Estimator* e : {&own, &fooled}) {
+  for (Odometry* e : {&own, &fooled}) {
     for (int k = 0; k <= 200; ++k) e->addImu(still(secondsToNs(0.005 * k)));
     e->addImage(rvio::Image{secondsToNs(0.8), stillView(cfg)});
   }

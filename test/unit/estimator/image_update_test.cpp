@@ -7,7 +7,7 @@
 
 #include <random>
 
-#include "rvio/estimator/estimator.h"
+#include "rvio/estimator/odometry.h"
 #include "support/jacobian_check.h"
 #include "support/synthetic_scene.h"
 
@@ -112,7 +112,7 @@ SceneRun runScene(double seconds, const ImuErrors& imu_err = {}, double init_yaw
   cfg.filter.camera = rvio::test::forwardCamera();
   cfg.vision.bucket_radius_px = 40.0;  // the small image holds 25 features 40 px apart
   cfg.filter.init.yaw = init_yaw_var;
-  Estimator est(cfg);
+  Odometry est(OdometryConfig::preset("vio", cfg));
   SceneRun run;
   const rvio::TimeNs imu_dt = rvio::secondsToNs(1.0 / 200.0);
   const rvio::TimeNs img_dt = rvio::secondsToNs(1.0 / 20.0);

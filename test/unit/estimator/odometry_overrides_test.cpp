@@ -1,13 +1,13 @@
 // --estimator-config files (odometry_overrides.h): the keys for all configurations, then each
 // configuration's own map, over its preset; every bad key named with file, line and dotted key.
-#include "rvio/estimator/radar/odometry_overrides.h"
+#include "rvio/estimator/odometry_overrides.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "rvio/estimator/radar/configurations.h"
+#include "rvio/estimator/odometry.h"
 
 namespace rvio::estimator::radar {
 namespace {

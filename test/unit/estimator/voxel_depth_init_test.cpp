@@ -1,4 +1,4 @@
-// RadVIO's voxel depth initialisation end to end through the facade (makeOdometry): a still rig
+// RadVIO's voxel depth initialisation end to end through Odometry: a still rig
 // facing a textured wall, radar scans of that wall, camera images. The features radvio creates
 // start at the wall's distance from the radar voxel map; vio (no radar) starts them at the
 // default inverse distance, far from it. Catches a hook that is not installed or not used.
@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "rvio/estimator/radar/configurations.h"
+#include "rvio/estimator/odometry.h"
 #include "support/synthetic_scene.h"
 
 namespace rvio::estimator::radar {
@@ -52,7 +52,7 @@ RadarScan wallScan(TimeNs t_ns, int k) {
 // Relative errors of the distances at birth of the first features (first image with features).
 std::vector<double> initialDistanceErrors(const std::string& name) {
   const OdometryConfig config = rigConfig(name);
-  Odometry odo = makeOdometry(config);
+  Odometry odo(config);
   test::PlaneScene scene;
   scene.wall_x = kWallX;
   scene.floor_z = -100.0;  // only the wall in view
@@ -63,13 +63,13 @@ std::vector<double> initialDistanceErrors(const std::string& name) {
     ImuSample s;
     s.t_ns = secondsToNs(0.005 * k);
     s.acc_B = Vec3(0, 0, kGravity);
-    odo.estimator.addImu(s);
+    odo.addImu(s);
     // a scan is delivered once its frame has ended
     for (; next_scan * 100'000'000LL + 18'400'000 <= s.t_ns; ++next_scan) {
-      odo.estimator.addRadar(wallScan(next_scan * 100'000'000LL, next_scan));
+      odo.addRadar(wallScan(next_scan * 100'000'000LL, next_scan));
     }
-    if (k >= 200 && k % 10 == 0) odo.estimator.addImage(Image{s.t_ns, view});
-    for (const EstimatorOutput& o : odo.estimator.takeOutputs()) {
+    if (k >= 200 && k % 10 == 0) odo.addImage(Image{s.t_ns, view});
+    for (const EstimatorOutput& o : odo.takeOutputs()) {
       if (o.source != EstimatorOutput::Source::kImage || o.features.empty()) continue;
       std::vector<double> errors;
       for (const FeatureOutput& f : o.features) {

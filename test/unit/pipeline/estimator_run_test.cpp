@@ -12,14 +12,14 @@
 namespace rvio::sim {
 namespace {
 
-using estimator::radar::OdometryConfig;
+using estimator::OdometryConfig;
 
 EstimatorSettings withOverrides(const std::string& name, const std::string& text) {
   const std::string dir = std::string(RVIO_TEST_TMP_DIR) + "/harness_odometry_config";
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/" + name) << text;
   EstimatorSettings s;
-  s.overrides = estimator::radar::loadOdometryOverrides(dir + "/" + name);
+  s.overrides = estimator::loadOdometryOverrides(dir + "/" + name);
   return s;
 }
 

@@ -10,7 +10,7 @@
 #include "command.h"
 #include "option_checks.h"
 #include "run_common.h"
-#include "rvio/estimator/radar/odometry_overrides.h"
+#include "rvio/estimator/odometry_overrides.h"
 #include "rvio/eval/results_table.h"
 #include "rvio/sim/harness/expected_outcome.h"
 #include "rvio/sim/harness/run_jobs.h"
@@ -54,7 +54,7 @@ int runSuite(const SuiteArgs& args) {
   if (args.no_figures) run_args.push_back("--no-figures");
   if (args.estimator_config) {
     const std::string file = fs::absolute(*args.estimator_config).string();
-    estimator::radar::loadOdometryOverrides(file);  // a bad file: one error, nothing flown
+    estimator::loadOdometryOverrides(file);  // a bad file: one error, nothing flown
     run_args.insert(run_args.end(), {"--estimator-config", file});
   }
 

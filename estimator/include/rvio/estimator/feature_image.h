@@ -1,5 +1,5 @@
 // What the filter tracks, drawn on its camera image: the markers of an image output of the
-// Estimator (vision/feature_overlay.h) with each feature's 2σ pixel ellipse (FeatureOutput),
+// odometry (vision/feature_overlay.h) with each feature's 2σ pixel ellipse (FeatureOutput),
 // new features (ids not in the previous image output) as squares, and a caption with the time
 // and the counts. Used by `radvio run/replay --save-features`.
 #pragma once
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "rvio/estimator/estimator.h"
+#include "rvio/estimator/odometry.h"
 #include "rvio/estimator/vision/feature_overlay.h"
 
 namespace rvio::estimator {

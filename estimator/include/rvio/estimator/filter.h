@@ -1,5 +1,5 @@
 // The filter core: state, IMU propagation ("IMU averaging") and the generic update. The
-// Estimator facade (estimator.h) adds buffering, time ordering, vision and health on top.
+// Odometry (odometry.h) adds buffering, time ordering, the image and radar updates and health.
 //
 // Propagation over [t_state, t]: the mean is integrated step by step between IMU samples
 // (each step uses the interpolated reading at its midpoint); the covariance is propagated ONCE

@@ -98,7 +98,7 @@ class RadarFusion {
                                                       const PinholeIntrinsics& camera,
                                                       const FilterState& x);
 
-  /// The same for one new feature with unit bearing `bearing_C` (the Estimator's depth hook).
+  /// The same for one new feature with unit bearing `bearing_C` (radvio's initial feature distances).
   /// Queries at one state time share the voxel footprints (computed once per detection round).
   std::optional<double> featureDistance(const FilterState& x,
                                         const Eigen::Vector3d& bearing_C,

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "rvio/estimator/radar/configurations.h"
+#include "rvio/estimator/odometry_config.h"
 #include "rvio/eval/run_folder.h"
 #include "rvio/sim/stream/dataset.h"
 #include "rvio/sim/stream/estimator_settings.h"
@@ -43,8 +43,8 @@ const std::vector<std::string>& knownConfigurationNames();
 /// Throws std::invalid_argument for a name not in knownConfigurationNames(); any exception if the
 /// configuration cannot run on this calibration (e.g. vio without a camera, an estimator
 /// configuration it rejects) or is not wired yet; the run records that as the configuration's
-/// failure. vio runs the estimator facade (rvio/estimator/estimator.h); rio, radvio and rrxio
-/// wait for the radar fusion to be wired to it (src/run/estimator_run.cpp).
+/// failure. rio, vio, radvio and rrxio run rvio::estimator::Odometry (src/pipeline/estimator_run.cpp),
+/// imu the strapdown integration.
 /// `settings` (e.g. a perturbed radar rotation prior) apply to every estimator configuration.
 std::unique_ptr<ConfigurationRun> makeConfigurationRun(const std::string& name,
                                                        const DatasetCalibration& calibration,
@@ -56,7 +56,7 @@ std::unique_ptr<ConfigurationRun> makeConfigurationRun(const std::string& name,
 /// the radar's stated doppler_noise_std_mps (none stated: the estimator's default) and the
 /// radar's Doppler limit v_max_mps for the aliasing guard; then settings.overrides, which win.
 /// Throws config::ConfigError for a bad override.
-estimator::radar::OdometryConfig harnessOdometryConfig(const std::string& name,
+estimator::OdometryConfig harnessOdometryConfig(const std::string& name,
                                                        const DatasetCalibration& calibration,
                                                        const EstimatorSettings& settings);
 

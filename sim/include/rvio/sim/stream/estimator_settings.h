@@ -9,7 +9,7 @@
 // "rotation prior perturbed by 80° about the radar y axis". The sensor itself, its calibration in a
 // recording and the truth the figures compare with stay unperturbed.
 //
-// `overrides` (`--estimator-config FILE`, rvio/estimator/radar/odometry_overrides.h) are applied
+// `overrides` (`--estimator-config FILE`, rvio/estimator/odometry_overrides.h) are applied
 // last, over the preset and what the harness sets (harnessOdometryConfig, configuration_run.h).
 #pragma once
 
@@ -19,14 +19,14 @@
 #include <string>
 
 #include "rvio/config/yaml_config.h"
-#include "rvio/estimator/radar/odometry_overrides.h"
+#include "rvio/estimator/odometry_overrides.h"
 #include "rvio/core/messages.h"
 
 namespace rvio::sim {
 
 struct EstimatorSettings {
   Eigen::Vector3d radar_rotation_prior_error_deg = Eigen::Vector3d::Zero();
-  estimator::radar::OdometryOverrides overrides;  ///< command line only, not in a scenario
+  estimator::OdometryOverrides overrides;  ///< command line only, not in a scenario
 
   /// Overrides compare by their file.
   bool operator==(const EstimatorSettings& o) const {

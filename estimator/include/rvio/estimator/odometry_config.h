@@ -4,29 +4,29 @@
 //   radvio  both, per-point Doppler, radar extrinsics estimated, radar voxel-map depth init
 //   rrxio   images + REVE ego-velocity fused as one 3-D velocity (χ² 9.0), radar extrinsics fixed
 // Every other setting (vision, noise, initial covariances) is the same for all four, as in the
-// paper's evaluation. makeOdometry() builds the Estimator and installs the radar handler and the
-// depth hook of the configuration.
+// paper's evaluation. Odometry (odometry.h) runs any of them.
 //
 // YAML (loadOdometryConfig): `configuration: <name>` picks the preset, then the estimator keys
 // (estimator_config.h) and a `radar:` section (readRadarFusionConfig) override it.
 #pragma once
 
-#include <functional>
-#include <memory>
 #include <string>
 
-#include "rvio/estimator/estimator.h"
+#include "rvio/estimator/estimator_config.h"
 #include "rvio/estimator/radar/radar_fusion.h"
 
-namespace rvio::estimator::radar {
+namespace rvio::estimator {
 
 struct OdometryConfig {
   std::string name = "radvio";
   EstimatorConfig estimator;
-  RadarFusionConfig radar;
+  radar::RadarFusionConfig radar;
 
   /// Throws std::invalid_argument for an unknown name (listing rio, vio, radvio, rrxio).
   static OdometryConfig preset(const std::string& name);
+  /// The preset `name` with `estimator` as its estimator settings (vision on or off as the
+  /// preset says).
+  static OdometryConfig preset(const std::string& name, const EstimatorConfig& estimator);
   /// Applies the radar settings to the filter layout (radar block iff extrinsics are estimated).
   void syncFilterLayout();
 };
@@ -39,22 +39,4 @@ void readOdometrySettings(config::MapReader& reader, OdometryConfig& out);
 /// Loads a YAML file; throws config::ConfigError listing every problem.
 OdometryConfig loadOdometryConfig(const std::string& path);
 
-/// An estimator with its radar fusion (shared with the installed handlers).
-struct Odometry {
-  Estimator estimator;
-  std::shared_ptr<RadarFusion> radar;
-};
-
-/// Builds the estimator of `config` with the radar handler and (radvio) the depth hook installed.
-Odometry makeOdometry(const OdometryConfig& config);
-
-/// Installs `fusion` on an existing estimator: its radar handler (mid-chirp gyro, update,
-/// counters) and, when voxel_depth_init, the depth initializer of new features.
-/// Called after every fused scan with its report (for logs and figures); may be empty.
-using RadarScanObserver = std::function<void(const RadarScan&, const RadarScanReport&)>;
-
-void attachRadarFusion(Estimator& estimator,
-                       const std::shared_ptr<RadarFusion>& fusion,
-                       RadarScanObserver observer = {});
-
-}  // namespace rvio::estimator::radar
+}  // namespace rvio::estimator

@@ -1,20 +1,20 @@
-// The estimator facade: feed timestamped messages, get a state estimate at every update.
+// The odometry a user builds: one of the paper's four configurations (odometry_config.h: rio,
+// vio, radvio, rrxio) fed timestamped messages, giving a state estimate at every update.
 //
-//   rvio::estimator::Estimator est(config);       // no global state: any number side by side
-//   est.addImu(sample);  est.addImage(image);  est.addRadar(scan);
-//   for (const EstimatorOutput& out : est.takeOutputs()) { ... }
+//   rvio::estimator::Odometry odo(rvio::estimator::OdometryConfig::preset("radvio"));
+//   odo.addImu(sample);  odo.addImage(image);  odo.addRadar(scan);   // no global state
+//   for (const EstimatorOutput& out : odo.takeOutputs()) { ... }
 //
-// Time order: messages are buffered and processed in time order once the IMU covers them.
-// Initialisation: the first IMU sample sets the attitude by gravity alignment (yaw 0, p = 0,
-// v = 0); earlier images/scans are dropped. Every rejected input is counted in Health, never
-// thrown: out-of-order/duplicate/non-finite IMU samples; empty, wrong-type, wrong-size, black
-// or late images; late or non-finite radar scans. With no measurement pending, the state is
-// propagated on the IMU alone in steps of imu_only_step_s, staying max_measurement_latency_s
-// behind the newest IMU sample, so images and scans may arrive that much later than the IMU.
-// Divergence (non-finite state or covariance, speed/position/covariance above the health
-// limits): the estimator keeps its last good estimate, sets health.diverged and stops updating.
-// Radar: addRadar buffers the scan; when its mid-chirp time comes the state is propagated there
-// and the radar handler (setRadarHandler) runs; without a handler the scan is counted as ignored.
+// It owns the filter (filter.h: state, IMU propagation, IEKF update), the image update
+// (update/frame_update.h) and the radar update (radar/radar_fusion.h: per-point Doppler or one
+// ego velocity; none for vio). Messages are buffered and processed in time order once the IMU
+// covers them: an image at its stamp, a scan at its mid-chirp time. The first IMU sample sets the
+// attitude by gravity alignment (yaw 0, p = 0, v = 0); earlier images and scans are dropped.
+// Every rejected input is counted in Health, never thrown. With no measurement pending the state
+// is propagated on the IMU alone in steps of imu_only_step_s, max_measurement_latency_s behind the
+// newest IMU sample. Divergence (non-finite state or covariance, speed, position or covariance
+// above the health limits): the last good estimate is kept, health.diverged set, updates stop.
+// docs/estimator.md.
 #pragma once
 
 #include <deque>
@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
-#include "rvio/estimator/estimator_config.h"
-#include "rvio/estimator/features/feature_manager.h"
 #include "rvio/estimator/filter.h"
+#include "rvio/estimator/odometry_config.h"
+#include "rvio/estimator/update/frame_update.h"
 
 namespace rvio::estimator {
 
@@ -92,50 +92,37 @@ struct EstimatorOutput {
   Health health;
 };
 
-namespace vision {
-class ImagePyramid;
-}
+/// Called after every fused radar scan with its report (for logs and figures).
+using RadarScanObserver = std::function<void(const RadarScan&, const radar::RadarScanReport&)>;
 
-class Estimator;
-/// Where the estimator takes an image's pyramid from instead of building its own: one pyramid
-/// (and its FAST corners) per image shared by the estimators fed the same stream. Called with the
-/// image being processed and vision.pyramid_levels. The result is used only if it has that many
-/// levels and its level 0 is the image's own pixel buffer (else, or if null, the estimator builds
-/// its own), so it must be that image's pyramid; the estimates are the same either way.
-using PyramidSource =
-    std::function<std::shared_ptr<const vision::ImagePyramid>(const Image& image, int levels)>;
-
-/// Runs the radar update of one scan at its mid-chirp time (the state is already there).
-/// Returns false if the scan was not used.
-using RadarHandler = std::function<bool(Filter& filter, const ImuBuffer& imu,
-                                        const RadarScan& scan, Health& health)>;
-
-class Estimator {
+class Odometry {
  public:
   /// Validates the configuration (throws std::invalid_argument).
-  explicit Estimator(const EstimatorConfig& config);
-  ~Estimator();
-  Estimator(Estimator&&) noexcept;
-  Estimator& operator=(Estimator&&) noexcept;
+  explicit Odometry(const OdometryConfig& config);
+  ~Odometry();
+  Odometry(Odometry&&) noexcept;
+  Odometry& operator=(Odometry&&) noexcept;
 
   /// Each returns false when the message is rejected (and counted in health()).
   bool addImu(const ImuSample& sample);
   bool addImage(const Image& image);
   bool addRadar(const RadarScan& scan);
 
-  void setRadarHandler(RadarHandler handler);
-  void setDepthInitializer(DepthInitializer initializer);
+  /// A pyramid cache shared by odometries fed the same images (the estimates stay the same).
   void setPyramidSource(PyramidSource source);
+  void setRadarScanObserver(RadarScanObserver observer);
 
   /// Outputs produced since the last call, oldest first.
   std::vector<EstimatorOutput> takeOutputs();
   /// The newest output (nullopt before the first).
   const std::optional<EstimatorOutput>& latest() const;
   const Health& health() const;
-  const EstimatorConfig& config() const;
+  const OdometryConfig& config() const;
   const Filter& filter() const;
+  /// The filter itself, for tests and tools that inspect or perturb the state between messages.
   Filter& filter();
   const std::vector<FeatureTrack>& tracks() const;
+  const radar::RadarFusion& radarUpdate() const;
   bool initialized() const;
 
  private:

@@ -1,4 +1,4 @@
-#include "rvio/estimator/estimator.h"
+#include "rvio/estimator/odometry.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -6,8 +6,6 @@
 #include <limits>
 #include <opencv2/core.hpp>
 
-#include "rvio/estimator/camera/pinhole_camera.h"
-#include "rvio/estimator/vision/image_pyramid.h"
 
 namespace rvio::estimator {
 
@@ -51,28 +49,38 @@ bool finiteState(const FilterState& s) {
 }
 }  // namespace
 
-struct Estimator::Impl {
-  EstimatorConfig cfg;
+struct Odometry::Impl {
+  OdometryConfig cfg;
   Filter filter;
-  PinholeCamera camera;
+  ImageFrameUpdate image_update;
+  radar::RadarFusion radar_update;
+  DepthInitializer depth_from_radar;  // radvio: new features' distance from the voxel map
+  RadarScanObserver radar_observer;
   ImuBuffer imu;
   TimeNs last_imu_t = kNever;
   TimeNs last_image_t = kNever;
   TimeNs last_radar_t = kNever;
   std::deque<Image> images;
   std::deque<RadarScan> scans;
-  std::vector<FeatureTrack> tracks;
-  int64_t next_feature_id = 0;
   Health health;
   std::vector<EstimatorOutput> outputs;
   std::optional<EstimatorOutput> latest;
-  RadarHandler radar_handler;
-  DepthInitializer depth_initializer;
-  vision::ImagePyramid pyramid;  // built here unless pyramid_source gives the image's own
-  PyramidSource pyramid_source;
 
-  explicit Impl(const EstimatorConfig& c)
-      : cfg(c), filter(c.filter), camera(c.camera), tracks(c.filter.max_features) {}
+  explicit Impl(const OdometryConfig& c)
+      : cfg(c),
+        filter(c.estimator.filter),
+        image_update(c.estimator.camera, c.estimator.vision, c.estimator.filter.max_features),
+        radar_update(c.radar, c.estimator.filter.radar) {
+    if (cfg.radar.mode != radar::RadarMode::kOff && cfg.radar.voxel_depth_init) {
+      depth_from_radar = [this](const FilterState& x,
+                                const Vec3& bearing_C) -> std::optional<DepthPrior> {
+        const std::optional<double> d =
+            radar_update.featureDistance(x, bearing_C, cfg.estimator.camera);
+        if (!d) return std::nullopt;
+        return DepthPrior{*d, cfg.radar.voxel_depth_inv_distance_var_factor};
+      };
+    }
+  }
 
   void process();
   void processImage(const Image& image);
@@ -82,15 +90,15 @@ struct Estimator::Impl {
   void diverge(const std::string& reason);
 };
 
-Estimator::Estimator(const EstimatorConfig& config) {
-  config.validate();
+Odometry::Odometry(const OdometryConfig& config) {
+  config.estimator.validate();
   impl_ = std::make_unique<Impl>(config);
 }
-Estimator::~Estimator() = default;
-Estimator::Estimator(Estimator&&) noexcept = default;
-Estimator& Estimator::operator=(Estimator&&) noexcept = default;
+Odometry::~Odometry() = default;
+Odometry::Odometry(Odometry&&) noexcept = default;
+Odometry& Odometry::operator=(Odometry&&) noexcept = default;
 
-bool Estimator::addImu(const ImuSample& s) {
+bool Odometry::addImu(const ImuSample& s) {
   Impl& m = *impl_;
   if (!s.acc_B.allFinite() || !s.gyr_B.allFinite()) {
     ++m.health.imu_nonfinite;
@@ -113,13 +121,13 @@ bool Estimator::addImu(const ImuSample& s) {
   return true;
 }
 
-bool Estimator::addImage(const Image& image) {
+bool Odometry::addImage(const Image& image) {
   Impl& m = *impl_;
   if (image.gray.empty() || image.gray.type() != CV_8UC1) {
     ++m.health.images_empty;
     return false;
   }
-  if (image.gray.cols != m.cfg.camera.width || image.gray.rows != m.cfg.camera.height) {
+  if (image.gray.cols != m.cfg.estimator.camera.width || image.gray.rows != m.cfg.estimator.camera.height) {
     ++m.health.images_wrong_size;
     return false;
   }
@@ -148,7 +156,7 @@ bool Estimator::addImage(const Image& image) {
   return true;
 }
 
-bool Estimator::addRadar(const RadarScan& scan) {
+bool Odometry::addRadar(const RadarScan& scan) {
   Impl& m = *impl_;
   if (!finitePoints(scan) || scan.chirp_duration_ns < 0) {
     ++m.health.radar_invalid;
@@ -170,7 +178,7 @@ bool Estimator::addRadar(const RadarScan& scan) {
   return true;
 }
 
-void Estimator::Impl::process() {
+void Odometry::Impl::process() {
   while (filter.initialized() && !health.diverged) {
     const bool have_image = !images.empty();
     const bool have_scan = !scans.empty();
@@ -205,8 +213,8 @@ void Estimator::Impl::process() {
       imu.dropBefore(filter.state().t_ns);
       continue;
     }
-    const TimeNs step = secondsToNs(cfg.imu_only_step_s);
-    const TimeNs lag = secondsToNs(cfg.max_measurement_latency_s);
+    const TimeNs step = secondsToNs(cfg.estimator.imu_only_step_s);
+    const TimeNs lag = secondsToNs(cfg.estimator.max_measurement_latency_s);
     if (imu.newest() - filter.state().t_ns < lag + step) return;
     if (!filter.propagateTo(imu, filter.state().t_ns + step)) {
       diverge("IMU buffer does not cover the IMU-only interval");
@@ -218,40 +226,39 @@ void Estimator::Impl::process() {
   }
 }
 
-void Estimator::Impl::processImage(const Image& image) {
+void Odometry::Impl::processImage(const Image& image) {
   ++health.images_processed;
-  if (!cfg.vision.enabled || cfg.filter.max_features == 0) return;
-  const int levels = cfg.vision.pyramid_levels;
-  const std::shared_ptr<const vision::ImagePyramid> shared =
-      pyramid_source ? pyramid_source(image, levels) : nullptr;
-  const bool use_shared = shared && shared->numLevels() == levels &&
-                          shared->level(0).data == image.gray.data &&
-                          shared->level(0).size() == image.gray.size();
-  if (!use_shared) pyramid.build(image.gray, levels);
-  const vision::ImagePyramid& pyr = use_shared ? *shared : pyramid;
+  if (!cfg.estimator.vision.enabled || cfg.estimator.filter.max_features == 0) return;
   FilterState& x = filter.state();
-  const ImageUpdateCounts c = updateImage(x, tracks, pyr, camera, cfg.vision);
-  const FeatureManagementCounts mc = manageFeatures(x, tracks, pyr, camera, cfg.vision,
-                                                    image.t_ns, next_feature_id,
-                                                    depth_initializer);
-  health.features_tracked = c.tracked;
-  health.features_failed_alignment = c.failed_alignment;
-  health.features_failed_tracking = c.failed_tracking;
-  health.features_not_in_frame = c.not_in_frame;
-  health.features_added = mc.added;
-  health.features_removed = mc.removed;
+  const FrameUpdateCounts c = image_update.update(x, image, depth_from_radar);
+  health.features_tracked = c.update.tracked;
+  health.features_failed_alignment = c.update.failed_alignment;
+  health.features_failed_tracking = c.update.failed_tracking;
+  health.features_not_in_frame = c.update.not_in_frame;
+  health.features_added = c.management.added;
+  health.features_removed = c.management.removed;
   health.features_active = x.activeFeatureCount();
 }
 
-void Estimator::Impl::processRadar(const RadarScan& scan) {
-  if (!radar_handler) {
+void Odometry::Impl::processRadar(const RadarScan& scan) {
+  if (cfg.radar.mode == radar::RadarMode::kOff) {
     ++health.radar_ignored;
     return;
   }
-  if (radar_handler(filter, imu, scan, health)) ++health.radar_processed;
+  // ω̄: the raw gyro at the mid-chirp time (radar_fusion.h)
+  const Vec3 omega_bar_B = imu.interpolate(filter.state().t_ns).gyr_B;
+  const radar::RadarScanReport report = radar_update.update(filter.state(), scan, omega_bar_B);
+  if (radar_observer) radar_observer(scan, report);
+  bool used = false;
+  if (report.processed) {
+    used = cfg.radar.mode == radar::RadarMode::kEgoVelocity
+               ? report.velocity_update && *report.velocity_update == UpdateStatus::kAccepted
+               : report.doppler.accepted > 0;
+  }
+  if (used) ++health.radar_processed;
 }
 
-void Estimator::Impl::diverge(const std::string& reason) {
+void Odometry::Impl::diverge(const std::string& reason) {
   health.diverged = true;
   health.diverged_reason = reason;
   images.clear();
@@ -277,22 +284,22 @@ bool positiveSemiDefinite(const MatX& P) {
 
 }  // namespace
 
-bool Estimator::Impl::guard() {
+bool Odometry::Impl::guard() {
   FilterState& s = filter.state();
   if (!finiteState(s)) {
     ++health.nan_guard_trips;
     diverge("non-finite state or covariance");
     return false;
   }
-  if (s.nav.v_B.norm() > cfg.health.max_speed_mps) {
+  if (s.nav.v_B.norm() > cfg.estimator.health.max_speed_mps) {
     diverge("speed above health.max_speed_mps");
     return false;
   }
-  if (s.nav.p_IB_I.norm() > cfg.health.max_position_m) {
+  if (s.nav.p_IB_I.norm() > cfg.estimator.health.max_position_m) {
     diverge("position above health.max_position_m");
     return false;
   }
-  if (s.P.diagonal().maxCoeff() > cfg.health.max_covariance) {
+  if (s.P.diagonal().maxCoeff() > cfg.estimator.health.max_covariance) {
     diverge("covariance above health.max_covariance");
     return false;
   }
@@ -306,7 +313,7 @@ bool Estimator::Impl::guard() {
   return true;
 }
 
-void Estimator::Impl::emit(EstimatorOutput::Source source) {
+void Odometry::Impl::emit(EstimatorOutput::Source source) {
   const FilterState& s = filter.state();
   EstimatorOutput o;
   o.t_ns = s.t_ns;
@@ -325,17 +332,17 @@ void Estimator::Impl::emit(EstimatorOutput::Source source) {
     if (!f.active) continue;
     FeatureOutput fo;
     fo.slot = i;
-    fo.id = tracks[i].id;
-    fo.status = tracks[i].status;
+    fo.id = image_update.tracks()[i].id;
+    fo.status = image_update.tracks()[i].status;
     fo.bearing_C = f.bearing.vector();
     fo.inv_distance = f.inv_distance;
     fo.distance_m = 1.0 / f.inv_distance;
     fo.inv_distance_sigma =
         std::sqrt(std::max(0.0, s.P(s.layout.invDistance(i), s.layout.invDistance(i))));
-    fo.pixel = tracks[i].pixel;
+    fo.pixel = image_update.tracks()[i].pixel;
     Eigen::Matrix2d j_pix;
     const int b = s.layout.bearing(i);
-    if (camera.projectBearing(f.bearing, &j_pix)) {
+    if (image_update.camera().projectBearing(f.bearing, &j_pix)) {
       fo.pixel_covariance = j_pix * s.P.block<2, 2>(b, b) * j_pix.transpose();
     }
     o.features.push_back(fo);
@@ -345,24 +352,24 @@ void Estimator::Impl::emit(EstimatorOutput::Source source) {
   outputs.push_back(std::move(o));
 }
 
-void Estimator::setRadarHandler(RadarHandler handler) { impl_->radar_handler = std::move(handler); }
-void Estimator::setDepthInitializer(DepthInitializer initializer) {
-  impl_->depth_initializer = std::move(initializer);
+void Odometry::setPyramidSource(PyramidSource source) {
+  impl_->image_update.setPyramidSource(std::move(source));
 }
-void Estimator::setPyramidSource(PyramidSource source) {
-  impl_->pyramid_source = std::move(source);
+void Odometry::setRadarScanObserver(RadarScanObserver observer) {
+  impl_->radar_observer = std::move(observer);
 }
-std::vector<EstimatorOutput> Estimator::takeOutputs() {
+std::vector<EstimatorOutput> Odometry::takeOutputs() {
   std::vector<EstimatorOutput> out;
   out.swap(impl_->outputs);
   return out;
 }
-const std::optional<EstimatorOutput>& Estimator::latest() const { return impl_->latest; }
-const Health& Estimator::health() const { return impl_->health; }
-const EstimatorConfig& Estimator::config() const { return impl_->cfg; }
-const Filter& Estimator::filter() const { return impl_->filter; }
-Filter& Estimator::filter() { return impl_->filter; }
-const std::vector<FeatureTrack>& Estimator::tracks() const { return impl_->tracks; }
-bool Estimator::initialized() const { return impl_->filter.initialized(); }
+const std::optional<EstimatorOutput>& Odometry::latest() const { return impl_->latest; }
+const Health& Odometry::health() const { return impl_->health; }
+const OdometryConfig& Odometry::config() const { return impl_->cfg; }
+const Filter& Odometry::filter() const { return impl_->filter; }
+Filter& Odometry::filter() { return impl_->filter; }
+const std::vector<FeatureTrack>& Odometry::tracks() const { return impl_->image_update.tracks(); }
+const radar::RadarFusion& Odometry::radarUpdate() const { return impl_->radar_update; }
+bool Odometry::initialized() const { return impl_->filter.initialized(); }
 
 }  // namespace rvio::estimator

@@ -1,11 +1,11 @@
-#include "rvio/estimator/radar/odometry_overrides.h"
+#include "rvio/estimator/odometry_overrides.h"
 
 #include <optional>
 
 #include "rvio/config/yaml_config.h"
-#include "rvio/estimator/radar/configurations.h"
+#include "rvio/estimator/odometry_config.h"
 
-namespace rvio::estimator::radar {
+namespace rvio::estimator {
 namespace {
 
 const char* const kConfigurationNames[] = {"rio", "vio", "radvio", "rrxio"};
@@ -42,4 +42,4 @@ void applyOdometryOverrides(const OdometryOverrides& overrides, OdometryConfig& 
   diag.throwIfAny();
 }
 
-}  // namespace rvio::estimator::radar
+}  // namespace rvio::estimator

@@ -15,7 +15,7 @@
 
 #include <string>
 
-namespace rvio::estimator::radar {
+namespace rvio::estimator {
 
 struct OdometryConfig;
 
@@ -34,4 +34,4 @@ OdometryOverrides loadOdometryOverrides(const std::string& path);
 /// config::ConfigError.
 void applyOdometryOverrides(const OdometryOverrides& overrides, OdometryConfig& config);
 
-}  // namespace rvio::estimator::radar
+}  // namespace rvio::estimator
