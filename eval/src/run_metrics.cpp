@@ -100,19 +100,21 @@ ConfigurationMetrics evaluateConfiguration(const std::string& name,
 
 namespace {
 
+using Json = nlohmann::ordered_json;
+
 Json orNull(const std::optional<double>& x) { return x ? Json(*x) : Json(); }
 
 Json statsJson(const std::optional<ErrorStats>& s) {
   if (!s) return Json();
   Json j = Json::object();
-  j.set("rmse", s->rmse);
-  j.set("mean", s->mean);
-  j.set("median", s->median);
-  j.set("std", s->std);
-  j.set("min", s->min);
-  j.set("max", s->max);
-  j.set("sse", s->sse);
-  j.set("count", static_cast<unsigned long>(s->count));
+  j["rmse"] = s->rmse;
+  j["mean"] = s->mean;
+  j["median"] = s->median;
+  j["std"] = s->std;
+  j["min"] = s->min;
+  j["max"] = s->max;
+  j["sse"] = s->sse;
+  j["count"] = static_cast<uint64_t>(s->count);
   return j;
 }
 
@@ -121,7 +123,7 @@ class Reader {
  public:
   Reader(const Json& obj, std::string file, std::string prefix = "")
       : obj_(obj), file_(std::move(file)), prefix_(std::move(prefix)) {
-    if (obj.type() != Json::Type::kObject) error("", "must be an object");
+    if (!obj.is_object()) error("", "must be an object, got " + jsonTypeName(obj));
   }
 
   [[noreturn]] void error(const std::string& key, const std::string& what) const {
@@ -134,15 +136,16 @@ class Reader {
     return Reader(obj, file_, prefix_.empty() ? key : prefix_ + "." + key);
   }
 
-  const Json* get(const std::string& key) const { return obj_.find(key); }
+  const Json* get(const std::string& key) const {
+    const auto it = obj_.find(key);
+    return it == obj_.end() ? nullptr : &*it;
+  }
 
   std::optional<double> number(const std::string& key) const {
     const Json* v = get(key);
-    if (!v || v->isNull()) return std::nullopt;
-    if (v->type() != Json::Type::kNumber) {
-      error(key, std::string("must be a number or null, got ") + jsonTypeName(v->type()));
-    }
-    return v->asNumber();
+    if (!v || v->is_null()) return std::nullopt;
+    if (!v->is_number()) error(key, "must be a number or null, got " + jsonTypeName(*v));
+    return v->get<double>();
   }
 
   /// A key every metrics.json has: absent is an error (a silently missing value would be scored
@@ -154,19 +157,17 @@ class Reader {
 
   std::string string(const std::string& key, bool required) const {
     const Json* v = get(key);
-    if (!v || v->isNull()) {
+    if (!v || v->is_null()) {
       if (required) error(key, "is required");
       return "";
     }
-    if (v->type() != Json::Type::kString) {
-      error(key, std::string("must be a string, got ") + jsonTypeName(v->type()));
-    }
-    return v->asString();
+    if (!v->is_string()) error(key, "must be a string, got " + jsonTypeName(*v));
+    return v->get<std::string>();
   }
 
   std::optional<ErrorStats> stats(const std::string& key) const {
     const Json* v = get(key);
-    if (!v || v->isNull()) return std::nullopt;
+    if (!v || v->is_null()) return std::nullopt;
     const Reader r = child(*v, key);
     ErrorStats s;
     const auto need = [&](const char* k) {
@@ -181,29 +182,35 @@ class Reader {
     s.min = need("min");
     s.max = need("max");
     s.sse = need("sse");
-    s.count = static_cast<size_t>(need("count"));
+    s.count = static_cast<size_t>(r.count("count", need("count")));
     return s;
+  }
+
+  /// A whole number >= 0 (files written before counts were integers have "1e+05" for 100000).
+  int64_t count(const std::string& key, double x) const {
+    if (!(x >= 0 && x <= 9e18 && x == std::floor(x))) error(key, "must be a whole number >= 0");
+    return static_cast<int64_t>(x);
   }
 
   /// An optional object of whole non-negative numbers ({"imu_duplicate": 3, ...}).
   std::map<std::string, int64_t> counts(const std::string& key) const {
     std::map<std::string, int64_t> out;
     const Json* v = get(key);
-    if (!v || v->isNull()) return out;
+    if (!v || v->is_null()) return out;
     const Reader r = child(*v, key);
-    for (const auto& [name, value] : v->members()) {
+    for (const auto& [name, value] : v->items()) {
       const auto x = r.number(name);
-      if (!x || *x < 0 || *x != std::floor(*x)) r.error(name, "must be a whole number >= 0");
-      out[name] = static_cast<int64_t>(*x);
+      if (!x) r.error(name, "must be a whole number >= 0");
+      out[name] = r.count(name, *x);
     }
     return out;
   }
 
-  const Json* configurations() const {
+  const Json& configurations() const {
     const Json* v = get("configurations");
     if (!v) error("configurations", "is required");
-    if (v->type() != Json::Type::kObject) error("configurations", "must be an object");
-    return v;
+    if (!v->is_object()) error("configurations", "must be an object, got " + jsonTypeName(*v));
+    return *v;
   }
 
  private:
@@ -213,7 +220,7 @@ class Reader {
 
 Json countsJson(const std::map<std::string, int64_t>& counts) {
   Json j = Json::object();
-  for (const auto& [name, n] : counts) j.set(name, static_cast<long long>(n));
+  for (const auto& [name, n] : counts) j[name] = n;
   return j;
 }
 
@@ -221,31 +228,31 @@ Json countsJson(const std::map<std::string, int64_t>& counts) {
 
 Json toJson(const RunMetrics& metrics) {
   Json j = Json::object();
-  j.set("scenario", metrics.scenario);
-  j.set("length_m", orNull(metrics.length_m));
-  j.set("duration_s", orNull(metrics.duration_s));
-  j.set("real_time_factor", orNull(metrics.real_time_factor));
-  j.set("drift_variant", metrics.drift_variant);
+  j["scenario"] = metrics.scenario;
+  j["length_m"] = orNull(metrics.length_m);
+  j["duration_s"] = orNull(metrics.duration_s);
+  j["real_time_factor"] = orNull(metrics.real_time_factor);
+  j["drift_variant"] = metrics.drift_variant;
   Json configs = Json::object();
   for (const ConfigurationMetrics& c : metrics.configurations) {
     Json cj = Json::object();
-    cj.set("status", c.failed ? "failed" : "ok");
-    if (c.failed) cj.set("reason", c.failure_reason);
-    cj.set("ape_m", orNull(c.ape_m));
-    cj.set("rpe10_m", orNull(c.rpe10_m));
-    cj.set("rpe10_all_pairs_m", orNull(c.rpe10_all_pairs_m));
-    cj.set("drift_cm_per_m", orNull(c.drift_cm_per_m));
-    cj.set("return_to_start_cm_per_m", orNull(c.return_to_start_cm_per_m));
-    cj.set("ms_per_image", orNull(c.ms_per_image));
-    cj.set("ms_per_radar_scan", orNull(c.ms_per_radar_scan));
-    cj.set("ape", statsJson(c.ape));
-    cj.set("rpe10", statsJson(c.rpe10));
-    cj.set("rpe10_all_pairs", statsJson(c.rpe10_all_pairs));
-    if (!c.rejected.empty()) cj.set("rejected", countsJson(c.rejected));
-    configs.set(c.name, cj);
+    cj["status"] = c.failed ? "failed" : "ok";
+    if (c.failed) cj["reason"] = c.failure_reason;
+    cj["ape_m"] = orNull(c.ape_m);
+    cj["rpe10_m"] = orNull(c.rpe10_m);
+    cj["rpe10_all_pairs_m"] = orNull(c.rpe10_all_pairs_m);
+    cj["drift_cm_per_m"] = orNull(c.drift_cm_per_m);
+    cj["return_to_start_cm_per_m"] = orNull(c.return_to_start_cm_per_m);
+    cj["ms_per_image"] = orNull(c.ms_per_image);
+    cj["ms_per_radar_scan"] = orNull(c.ms_per_radar_scan);
+    cj["ape"] = statsJson(c.ape);
+    cj["rpe10"] = statsJson(c.rpe10);
+    cj["rpe10_all_pairs"] = statsJson(c.rpe10_all_pairs);
+    if (!c.rejected.empty()) cj["rejected"] = countsJson(c.rejected);
+    configs[c.name] = std::move(cj);
   }
-  j.set("configurations", configs);
-  if (!metrics.faults.empty()) j.set("faults", countsJson(metrics.faults));
+  j["configurations"] = std::move(configs);
+  if (!metrics.faults.empty()) j["faults"] = countsJson(metrics.faults);
   return j;
 }
 
@@ -262,7 +269,7 @@ RunMetrics runMetricsFromJson(const Json& json, const std::string& source) {
     r.error("drift_variant",
             "must be \"final\" or \"return_to_start\", got \"" + m.drift_variant + "\"");
   }
-  for (const auto& [name, cj] : r.configurations()->members()) {
+  for (const auto& [name, cj] : r.configurations().items()) {
     const Reader c = r.child(cj, "configurations." + name);
     ConfigurationMetrics cm;
     cm.name = name;
@@ -292,7 +299,7 @@ RunMetrics runMetricsFromJson(const Json& json, const std::string& source) {
 void writeRunMetrics(const std::string& path, const RunMetrics& metrics) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot be written");
-  out << toJson(metrics).dump(2) << "\n";
+  out << dumpJson(toJson(metrics)) << "\n";
   if (!out.flush()) throw std::runtime_error(path + ": write failed");
 }
 
@@ -301,7 +308,7 @@ RunMetrics readRunMetrics(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot be opened");
   std::ostringstream text;
   text << in.rdbuf();
-  return runMetricsFromJson(Json::parse(text.str(), path), path);
+  return runMetricsFromJson(parseJson(text.str(), path), path);
 }
 
 }  // namespace rvio::eval

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "rvio/eval/json.h"
+#include "rvio/eval/json_io.h"
 #include "rvio/process/process.h"
 #include "rvio/eval/run_metrics.h"
 #include "rvio/eval/trajectory.h"
@@ -47,7 +47,7 @@ std::string writeLoopScenario() {
 }
 
 TEST(PipelineRun, RunWritesAWellFormedRunFolder) {
-  using rvio::eval::Json;
+  using Json = nlohmann::ordered_json;
   fs::remove_all(kTmp + "/run");
   fs::create_directories(kTmp);
   const auto r = radvio({"run",
@@ -67,26 +67,27 @@ TEST(PipelineRun, RunWritesAWellFormedRunFolder) {
 
   // every key of metrics.json present, and a finite number where the run is ok (the raw file: the
   // reader's view could hide a missing key)
-  const Json j = Json::parse(readFile(dir + "/metrics.json"), "metrics.json");
-  const auto finiteNumber = [](const Json* v) {
-    return v && v->type() == Json::Type::kNumber && std::isfinite(v->asNumber());
+  const Json j = rvio::eval::parseJson(readFile(dir + "/metrics.json"), "metrics.json");
+  const auto finiteNumber = [](const Json& object, const char* key) {
+    return object.contains(key) && object[key].is_number() &&
+           std::isfinite(object[key].get<double>());
   };
   for (const char* key : rvio::test_support::kRunMetricKeys) {
-    EXPECT_TRUE(finiteNumber(j.find(key))) << key;
+    EXPECT_TRUE(finiteNumber(j, key)) << key;
   }
-  const Json* configs = j.find("configurations");
-  ASSERT_TRUE(configs && configs->type() == Json::Type::kObject);
-  ASSERT_EQ(configs->members().size(), 5u);
-  for (const auto& [name, c] : configs->members()) {
+  ASSERT_TRUE(j.contains("configurations") && j["configurations"].is_object());
+  const Json& configs = j["configurations"];
+  ASSERT_EQ(configs.size(), 5u);
+  for (const auto& [name, c] : configs.items()) {
     SCOPED_TRACE(name);
-    const Json* status = c.find("status");
-    ASSERT_TRUE(status && status->type() == Json::Type::kString);
+    ASSERT_TRUE(c.contains("status") && c["status"].is_string());
+    const std::string status = c["status"].get<std::string>();
     // every configuration flies this loop well: a failure here is a regression
-    EXPECT_EQ(status->asString(), "ok") << (c.find("reason") ? c.find("reason")->asString() : "");
+    EXPECT_EQ(status, "ok") << c.value("reason", "");
     for (const char* key : rvio::test_support::kConfigurationMetricKeys) {
-      ASSERT_TRUE(c.find(key)) << key << " missing";
-      if (status->asString() == "ok") {
-        EXPECT_TRUE(finiteNumber(c.find(key))) << key;
+      ASSERT_TRUE(c.contains(key)) << key << " missing";
+      if (status == "ok") {
+        EXPECT_TRUE(finiteNumber(c, key)) << key;
       }
     }
     // the ground truth written at exactly the estimate's stamps (what is scored)

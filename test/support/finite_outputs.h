@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "rvio/eval/json.h"
+#include "rvio/eval/json_io.h"
 #include "support/files.h"
 
 namespace rvio::test_support {
@@ -25,14 +25,15 @@ inline int numberKind(const std::string& field) {
   return std::isfinite(x) ? 1 : 0;
 }
 
-inline void checkJsonNumbers(const eval::Json& j, const std::string& where,
+inline void checkJsonNumbers(const nlohmann::ordered_json& j,
+                             const std::string& where,
                              std::vector<std::string>& problems) {
-  if (j.type() == eval::Json::Type::kNumber && !std::isfinite(j.asNumber())) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
     problems.push_back(where + ": non-finite number");
-  } else if (j.type() == eval::Json::Type::kArray) {
-    for (const eval::Json& item : j.items()) checkJsonNumbers(item, where, problems);
-  } else if (j.type() == eval::Json::Type::kObject) {
-    for (const auto& [key, value] : j.members()) checkJsonNumbers(value, where + "." + key, problems);
+  } else if (j.is_array()) {
+    for (const auto& item : j) checkJsonNumbers(item, where, problems);
+  } else if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) checkJsonNumbers(value, where + "." + key, problems);
   }
 }
 
@@ -48,7 +49,7 @@ inline std::vector<std::string> nonFiniteOutputs(const std::string& dir, int* fi
     if (ext == ".json") {
       ++checked;
       try {
-        checkJsonNumbers(eval::Json::parse(readFile(path), path), path, problems);
+        checkJsonNumbers(eval::parseJson(readFile(path), path), path, problems);
       } catch (const std::exception& e) {
         problems.push_back(path + ": " + e.what());
       }

@@ -2,12 +2,13 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
+#include "rvio/eval/json_io.h"
 #include "rvio/eval/trajectory.h"
 #include "rvio/core/random.h"
 #include "rvio/sim/render/camera_output.h"
@@ -39,21 +40,11 @@ void put(std::FILE* f, const Eigen::Vector3d& v) {
   std::fprintf(f, ",%.10g,%.10g,%.10g", v.x(), v.y(), v.z());
 }
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+/// A measured number as manifest.json has always carried it: 10 significant digits.
+double tenDigits(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return std::strtod(buf, nullptr);
 }
 
 void writeText(const std::filesystem::path& path, const std::string& text) {
@@ -172,34 +163,30 @@ SimRunSummary runSimToFolder(const Scenario& s, const std::string& out_dir, cons
       summary.flight_wall_s > 0 ? summary.sim_duration_s / summary.flight_wall_s : 0.0;
   summary.total_wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
 
-  std::ostringstream m;
-  m.precision(10);
-  m << "{\n"
-    << "  \"scenario\": " << jsonString(s.name) << ",\n"
-    << "  \"scenario_file\": " << jsonString(s.source_file) << ",\n"
-    << "  \"scenario_hash\": \"fnv1a64:" << fnv1aHex(config_text) << "\",\n"
-    << "  \"seed\": " << s.seed << ",\n"
-    << "  \"git_commit\": " << jsonString(info.git_commit) << ",\n"
-    << "  \"command_line\": " << jsonString(info.command_line) << ",\n"
-    << "  \"mujoco_version\": " << jsonString(mujocoVersion()) << ",\n"
-    << "  \"scene\": " << jsonString(s.scene.file.empty() ? s.scene.spec.type : s.scene.file)
-    << ",\n"
-    << "  \"sim_duration_s\": " << summary.sim_duration_s << ",\n"
-    << "  \"physics_rate_hz\": " << s.physics_rate_hz << ",\n"
-    << "  \"physics_steps\": " << summary.stats.steps << ",\n"
-    << "  \"imu_samples\": " << summary.imu_samples << ",\n"
-    << "  \"groundtruth_samples\": " << summary.groundtruth_samples << ",\n"
-    << "  \"radar_scans\": " << summary.radar_scans << ",\n"
-    << "  \"radar_points\": " << summary.radar_points << ",\n"
-    << "  \"camera_frames\": " << summary.camera_frames << ",\n"
-    << "  \"tracking_rms_m\": " << summary.stats.rmsPositionError() << ",\n"
-    << "  \"tracking_max_m\": " << summary.stats.max_position_error_m << ",\n"
-    << "  \"saturated_steps\": " << summary.stats.saturated_steps << ",\n"
-    << "  \"flight_wall_time_s\": " << summary.flight_wall_s << ",\n"
-    << "  \"wall_time_s\": " << summary.total_wall_s << ",\n"
-    << "  \"real_time_factor\": " << summary.real_time_factor << "\n"
-    << "}\n";
-  writeText(dir / "manifest.json", m.str());
+  nlohmann::ordered_json m;
+  m["scenario"] = s.name;
+  m["scenario_file"] = s.source_file;
+  m["scenario_hash"] = "fnv1a64:" + fnv1aHex(config_text);
+  m["seed"] = s.seed;
+  m["git_commit"] = info.git_commit;
+  m["command_line"] = info.command_line;
+  m["mujoco_version"] = mujocoVersion();
+  m["scene"] = s.scene.file.empty() ? s.scene.spec.type : s.scene.file;
+  m["sim_duration_s"] = tenDigits(summary.sim_duration_s);
+  m["physics_rate_hz"] = s.physics_rate_hz;
+  m["physics_steps"] = summary.stats.steps;
+  m["imu_samples"] = summary.imu_samples;
+  m["groundtruth_samples"] = summary.groundtruth_samples;
+  m["radar_scans"] = summary.radar_scans;
+  m["radar_points"] = summary.radar_points;
+  m["camera_frames"] = summary.camera_frames;
+  m["tracking_rms_m"] = tenDigits(summary.stats.rmsPositionError());
+  m["tracking_max_m"] = tenDigits(summary.stats.max_position_error_m);
+  m["saturated_steps"] = summary.stats.saturated_steps;
+  m["flight_wall_time_s"] = tenDigits(summary.flight_wall_s);
+  m["wall_time_s"] = tenDigits(summary.total_wall_s);
+  m["real_time_factor"] = tenDigits(summary.real_time_factor);
+  writeText(dir / "manifest.json", eval::dumpJson(m) + "\n");
   return summary;
 }
 

@@ -7,6 +7,7 @@
 #include "rvio/eval/run_metrics.h"
 #include "support/radvio_process.h"
 
+using namespace rvio;
 using namespace rvio::eval;
 using rvio::process::ProcessResult;
 using rvio::test_support::radvio;

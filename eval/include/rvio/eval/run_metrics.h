@@ -40,7 +40,7 @@
 #include "rvio/eval/association.h"
 #include "rvio/eval/error_stats.h"
 #include "rvio/eval/failure.h"
-#include "rvio/eval/json.h"
+#include "rvio/eval/json_io.h"
 #include "rvio/eval/trajectory.h"
 
 namespace rvio::eval {
@@ -85,11 +85,12 @@ ConfigurationMetrics evaluateConfiguration(const std::string& name,
                                            const EvaluationOptions& options = {},
                                            bool estimator_reported_divergence = false);
 
-Json toJson(const RunMetrics& metrics);
-/// Throws JsonError "source: key: what" on a missing or mistyped field.
-RunMetrics runMetricsFromJson(const Json& json, const std::string& source);
+nlohmann::ordered_json toJson(const RunMetrics& metrics);
+/// Throws JsonError "source: 'key' what" on a missing or mistyped field.
+RunMetrics runMetricsFromJson(const nlohmann::ordered_json& json, const std::string& source);
 
-/// Writes/reads metrics.json; errors name the path.
+/// Writes/reads metrics.json (json_io.h: dumpJson, parseJson); errors name the path, and for a
+/// bad field the key.
 void writeRunMetrics(const std::string& path, const RunMetrics& metrics);
 RunMetrics readRunMetrics(const std::string& path);
 
