@@ -93,7 +93,7 @@ def expected(**configs):
 # so the gap is visible. The paper's failure modes that the cuts reproduce are held this way:
 # vio fails in indoor_dark2_short (lost) and both fog cuts, rio in field2_short. Two are not:
 # rio survives field1_short's 27 s (the full field1 loses it at 55 s, held by the slow test), and
-# rrxio works indoors (the simulated indoor radar is cleaner than the real one; see the README). After an estimator change that moves these (an improvement, or a change
+# rrxio works indoors (the simulated indoor radar is cleaner than the real one; see docs/estimator.md). After an estimator change that moves these (an improvement, or a change
 # accepted as one): `tools/make_scenarios.py --measured RUN_DIR` prints this table from the
 # metrics.json files of `radvio suite scenarios/short/*.yaml --out RUN_DIR`; paste it, rerun.
 # Measured with the radar extrinsics excitation gate and the bearing-noise term (15 Dec; before
@@ -247,7 +247,7 @@ def main():
              ("indoor_dark2", "Indoor corridors and rooms in complete darkness.", 2, ring[::-1],
               2.15, "false",
               # measured at fa47ee5: rio = radvio 0.57 / 0.15 / 0.41, rrxio 3.06 / 0.34 / 2.56
-              # (paper: fails; ours degrades but works, see the README on the indoor radar)
+              # (paper: fails; ours degrades but works, see docs/estimator.md on the indoor radar)
               expected(rio=ok % (1.0, 0.26, 0.75), vio="status: failed",
                        radvio=ok % (1.0, 0.26, 0.75), rrxio="status: failed"))]
     for name, header, seed, rooms, laps, light, expect in darks:

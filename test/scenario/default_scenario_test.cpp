@@ -1,4 +1,4 @@
-// The README's default run: `radvio sim scenarios/default.yaml` flies the whole minute, tracks
+// The default run (docs/simulation.md): `radvio sim scenarios/default.yaml` flies the whole minute, tracks
 // the figure-eight closely and writes a complete, consistent run folder.
 #include <gtest/gtest.h>
 

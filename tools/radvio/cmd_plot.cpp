@@ -24,7 +24,7 @@ CommandRun definePlot(CLI::App& cmd) {
   auto args = std::make_shared<PlotArgs>();
   cmd.footer("Draw the figures of a run folder into RUN_DIR/figures/ (xy.png, radar_updates.png,\n"
              "radar_extrinsic.png) with tools/plot_run.py and the system python3 + matplotlib.\n"
-             "Missing input files are skipped (see README, 'Run folder').");
+             "Missing input files are skipped (see docs/metrics.md, 'Run folder').");
   // not checked while parsing: plot_run.py names a missing folder (an input error, exit 1)
   cmd.add_option("RUN_DIR", args->run_dir, "a run folder (DIR/<scenario>/ of radvio run)")
       ->required()

@@ -89,8 +89,8 @@ int runReplay(const ReplayArgs& args) {
 
 CommandRun defineReplay(CLI::App& cmd) {
   auto args = std::make_shared<ReplayArgs>();
-  cmd.footer("Run estimator configurations on a dataset folder (EuRoC/ASL layout, see README\n"
-             "'Datasets'; written by radvio record or by you). Writes DIR/<name>/ as radvio run\n"
+  cmd.footer("Run estimator configurations on a dataset folder (EuRoC/ASL layout, see\n"
+             "docs/datasets.md; written by radvio record or by you). Writes DIR/<name>/ as radvio run\n"
              "does; for a recording of a run, with the same seed, the estimates are\n"
              "byte-identical.");
   // not checked while parsing: the dataset reader names what is missing (an input error, exit 1)

@@ -89,8 +89,8 @@ void addEstimatorOptions(CLI::App& cmd, EstimatorArgs& args) {
 const char* const kEstimatorConfigHelp =
     "YAML of estimator settings applied over every configuration's\n"
     "preset and the harness's settings (estimator keys and radar:;\n"
-    "under rio:/vio:/radvio:/rrxio: for one only; see README\n"
-    "'Estimator settings')";
+    "under rio:/vio:/radvio:/rrxio: for one only; see\n"
+    "docs/estimator.md, 'Settings')";
 
 sim::EstimatorSettings estimatorSettings(const EstimatorArgs& args, sim::EstimatorSettings base) {
   if (args.estimator_config) {

@@ -1,4 +1,4 @@
-// The predefined sweeps of the README (issue 8 §2): short flights, six values each.
+// The predefined sweeps (docs/sweeps-and-faults.md): short flights, six values each.
 #include "rvio/sim/harness/sweep.h"
 
 namespace rvio::sim {

@@ -46,8 +46,8 @@ int runRecord(const RecordArgs& args) {
 CommandRun defineRecord(CLI::App& cmd) {
   auto args = std::make_shared<RecordArgs>();
   cmd.footer("Fly a scenario and record it as a dataset folder: imu0/, cam0/ (PNG images),\n"
-             "radar0/, state_groundtruth_estimate0/, Kalibr-style YAML calibration (README,\n"
-             "'Datasets'). radvio replay runs the estimator on it without the simulator.");
+             "radar0/, state_groundtruth_estimate0/, Kalibr-style YAML calibration\n"
+             "(docs/datasets.md). radvio replay runs the estimator on it without the simulator.");
   addScenarioArgument(cmd, args->scenario_file, "the scenario file");
   cmd.add_option("--out", args->out, "the dataset folder to write")
       ->type_name("DATASET")
