@@ -8,16 +8,18 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "support/radvio_process.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 fs::path runSim(const std::string& scenario) {
   const fs::path out = fs::path(RVIO_TEST_TMP_DIR) / "camera_runs";
-  const std::string cmd = std::string(RVIO_RADVIO_EXE) + " sim " + RVIO_SOURCE_DIR +
-                          "/test/data/scenarios/" + scenario + ".yaml --out " + out.string() +
-                          " --save-images --preview > /dev/null";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const auto run = rvio::test_support::radvio(
+      {"sim", std::string(RVIO_SOURCE_DIR) + "/test/data/scenarios/" + scenario + ".yaml", "--out",
+       out.string(), "--save-images", "--preview"});
+  EXPECT_EQ(run.exit_code, 0) << run.output;
   return out / scenario;
 }
 

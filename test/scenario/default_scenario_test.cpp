@@ -7,6 +7,7 @@
 
 #include "rvio/eval/trajectory.h"
 #include "support/files.h"
+#include "support/radvio_process.h"
 
 namespace {
 
@@ -23,10 +24,9 @@ double jsonNumber(const std::string& json, const std::string& key) {
 TEST(DefaultScenario, FliesAMinuteAndWritesTheRunFolder) {
   const fs::path out = fs::path(RVIO_TEST_TMP_DIR) / "default_scenario";
   fs::remove_all(out);
-  ASSERT_EQ(rvio::test_support::runRadvio(std::string("sim ") + RVIO_SOURCE_DIR +
-                                          "/scenarios/default.yaml --out " + out.string() +
-                                          " > /dev/null"),
-            0);
+  const auto run = rvio::test_support::radvio(
+      {"sim", RVIO_SOURCE_DIR "/scenarios/default.yaml", "--out", out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.output;
   const fs::path dir = out / "default";
   const std::string manifest = readFile((dir / "manifest.json").string());
   EXPECT_EQ(jsonNumber(manifest, "sim_duration_s"), 60.0);

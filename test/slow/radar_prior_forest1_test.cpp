@@ -22,7 +22,9 @@ TEST(RadarPriorForest1, RadvioConvergesFromEightyDegreesAndStays) {
   ASSERT_GT(r.rows.size(), 300u) << r.process.output;
   EXPECT_NEAR(r.rows.front().rotation_deg, 80.0, 0.5);
   for (const ExtrinsicErrorRow& row : r.rows) {
-    if (row.t_s > r.rows.front().t_s + 30.0) EXPECT_LT(row.rotation_deg, 2.0) << "t " << row.t_s;
+    if (row.t_s > r.rows.front().t_s + 30.0) {
+      EXPECT_LT(row.rotation_deg, 2.0) << "t " << row.t_s;
+    }
   }
   EXPECT_LT(r.rows.back().rotation_deg, 2.0);
 }

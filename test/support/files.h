@@ -1,9 +1,6 @@
-// File and process helpers for tests that run the `radvio` program.
+// File helpers for tests that read what the `radvio` program wrote.
 #pragma once
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -16,13 +13,6 @@ inline std::string readFile(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-/// Runs `radvio <args>` through the shell; the exit code, or -1 if it did not exit normally
-/// (a crash).
-inline int runRadvio(const std::string& args) {
-  const int status = std::system((std::string(RVIO_RADVIO_EXE) + " " + args).c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 }  // namespace rvio::test_support

@@ -8,7 +8,7 @@
 
 namespace rvio::test_support {
 
-/// `radvio args...`: exit code and interleaved stdout/stderr.
+/// `radvio args...`: exit code (128 + N if killed by signal N) and interleaved stdout/stderr.
 inline rvio::process::ProcessResult radvio(const std::vector<std::string>& args) {
   std::vector<std::string> argv = {RVIO_RADVIO_EXE};
   argv.insert(argv.end(), args.begin(), args.end());

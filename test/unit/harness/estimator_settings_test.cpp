@@ -9,6 +9,7 @@
 
 #include "rvio/sim/harness/scenario.h"
 #include "support/files.h"
+#include "support/radvio_process.h"
 
 namespace rvio::sim {
 namespace {
@@ -59,15 +60,14 @@ TEST(EstimatorSettings, PerturbsTheRotationAboutTheRadarYAxis) {
 }
 
 TEST(EstimatorSettings, BadCommandLineValuesExitWith2) {
-  const std::string quiet = " > /dev/null 2>&1";
   for (const std::string value : {"0,80", "0,80,0,1", "a,b,c", "0,200,0"}) {
-    EXPECT_EQ(
-        test_support::runRadvio("replay no/such/dataset --radar-prior-error-deg " + value + quiet),
-        2)
+    EXPECT_EQ(test_support::radvio({"replay", "no/such/dataset", "--radar-prior-error-deg", value})
+                  .exit_code,
+              2)
         << value;
-    EXPECT_EQ(test_support::runRadvio("run " RVIO_SOURCE_DIR
-                                      "/scenarios/default.yaml --radar-prior-error-deg " +
-                                      value + quiet),
+    EXPECT_EQ(test_support::radvio({"run", RVIO_SOURCE_DIR "/scenarios/default.yaml",
+                                    "--radar-prior-error-deg", value})
+                  .exit_code,
               2)
         << value;
   }

@@ -8,6 +8,7 @@
 
 #include "rvio/sim/harness/scenario.h"
 #include "support/files.h"
+#include "support/radvio_process.h"
 
 namespace rvio::sim {
 namespace {
@@ -15,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kSource = RVIO_SOURCE_DIR;
 using test_support::readFile;
-using test_support::runRadvio;
+using test_support::radvio;
 
 TEST(Scenario, DefaultLoadsWithItsSettings) {
   const Scenario s = loadScenario((kSource / "scenarios/default.yaml").string());
@@ -77,12 +78,11 @@ TEST(Scenario, BadScenariosGiveTheirMessageAndExitCode1) {
       if (line.rfind("# expect: ", 0) == 0) expected.push_back(line.substr(10));
     }
     ASSERT_FALSE(expected.empty()) << entry.path() << " states no expected message";
-    const fs::path err = fs::path(RVIO_TEST_TMP_DIR) / (entry.path().stem().string() + ".err");
-    const int code = runRadvio("sim " + entry.path().string() + " --out " + RVIO_TEST_TMP_DIR +
-                               "/bad_runs 2> " + err.string());
-    ASSERT_NE(code, -1) << entry.path() << " crashed";
-    EXPECT_EQ(code, 1) << entry.path();
-    const std::string message = readFile(err.string());
+    const auto run = radvio(
+        {"sim", entry.path().string(), "--out", std::string(RVIO_TEST_TMP_DIR) + "/bad_runs"});
+    ASSERT_LT(run.exit_code, 128) << entry.path() << " crashed";
+    EXPECT_EQ(run.exit_code, 1) << entry.path();
+    const std::string& message = run.output;
     for (const auto& e : expected) {
       EXPECT_NE(message.find(e), std::string::npos)
           << entry.path().filename() << "\n  expected: " << e << "\n  got: " << message;
@@ -93,12 +93,15 @@ TEST(Scenario, BadScenariosGiveTheirMessageAndExitCode1) {
 }
 
 TEST(Scenario, BadCommandLinesExitWith2) {
-  const std::string quiet = " > /dev/null 2>&1";
-  for (const std::string args : {"sim", "sim a.yaml b.yaml", "sim scenarios/default.yaml --seed x",
-                                 "sim scenarios/default.yaml --bogus"}) {
-    EXPECT_EQ(runRadvio(args + quiet), 2) << args;
+  const std::vector<std::vector<std::string>> bad = {
+      {"sim"},
+      {"sim", "a.yaml", "b.yaml"},
+      {"sim", "scenarios/default.yaml", "--seed", "x"},
+      {"sim", "scenarios/default.yaml", "--bogus"}};
+  for (const auto& args : bad) {
+    EXPECT_EQ(radvio(args).exit_code, 2) << args.back();
   }
-  EXPECT_EQ(runRadvio("sim no/such/file.yaml" + quiet), 1);
+  EXPECT_EQ(radvio({"sim", "no/such/file.yaml"}).exit_code, 1);
 }
 
 }  // namespace

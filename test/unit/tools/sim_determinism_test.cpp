@@ -5,24 +5,26 @@
 #include <filesystem>
 
 #include "support/files.h"
+#include "support/radvio_process.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using rvio::test_support::readFile;
 
-fs::path runSim(const std::string& tag, const std::string& extra) {
+fs::path runSim(const std::string& tag, const std::vector<std::string>& extra) {
   const fs::path out = fs::path(RVIO_TEST_TMP_DIR) / ("determinism_" + tag);
   fs::remove_all(out);
-  const std::string args = std::string("sim ") + RVIO_SOURCE_DIR +
-                           "/test/data/scenarios/short.yaml --out " + out.string() + " " + extra +
-                           " > /dev/null";
-  EXPECT_EQ(rvio::test_support::runRadvio(args), 0) << args;
+  std::vector<std::string> args = {"sim", RVIO_SOURCE_DIR "/test/data/scenarios/short.yaml",
+                                   "--out", out.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto run = rvio::test_support::radvio(args);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
   return out / "short";
 }
 
 TEST(SimDeterminism, SameSeedSameBytesOtherSeedOtherNoiseSameFlight) {
-  const fs::path a = runSim("a", ""), b = runSim("b", ""), c = runSim("c", "--seed 12345");
+  const fs::path a = runSim("a", {}), b = runSim("b", {}), c = runSim("c", {"--seed", "12345"});
   for (const char* f : {"groundtruth.tum", "groundtruth.csv", "imu.csv", "imu_bias.csv",
                         "config.yaml", "manifest.json"}) {
     EXPECT_TRUE(fs::exists(a / f)) << f;

@@ -80,14 +80,14 @@ UpdateResult iekfUpdate(const FilterState& prior, FilterState& posterior, const 
                         const MeasurementFunction& h, const IekfOptions& options);
 
 /// The covariance of a deferred accepted update `accepted` of `prior` (same R and joseph_form as
-/// the update), written to `posterior`: the bits iekfUpdate would have given it.
+/// the update), written to `posterior`: what iekfUpdate would have given it (the same
+/// expressions).
 void finishCovariance(const FilterState& prior, const MatX& R, const UpdateResult& accepted,
                       const IekfOptions& options, FilterState& posterior);
 
 /// P − K (P Hᵀ)ᵀ, the covariance after an update (before the reset). For m ≤ 2 measurement rows
-/// (an image patch, a radar point) element by element in the order of Eigen's GEMM kernel at a
-/// depth below its 8-step unrolling: an accumulator from 0 adding the m products in turn, then
-/// C + (−1)·acc. The same bits as `P - K * pht.transpose()`, without packing the operands.
+/// (an image patch, a radar point) element by element, without packing the operands; equal to
+/// `P - K * pht.transpose()` within rounding (tested at a tolerance, not bit for bit).
 MatX covarianceAfterUpdate(const MatX& P, const MatX& K, const MatX& pht);
 
 /// P ← J P Jᵀ with the block-diagonal reset Jacobian of a correction `delta` applied to `prior`.

@@ -84,7 +84,7 @@ PhotometricReduction reducePhotometric(const ImagePyramid& current,
                                        const Eigen::Vector2d& pixel0,
                                        const Eigen::Matrix2d& warp,
                                        const PhotometricOptions& options = {});
-/// The same reduction (the same bits) with the reference side prepared; `options` supplies the
+/// The same reduction (equal within rounding) with the reference side prepared; `options` supplies the
 /// gain and Huber settings, the levels and warp are the reference's.
 PhotometricReduction reducePhotometric(const ImagePyramid& current,
                                        const PhotometricReference& reference,

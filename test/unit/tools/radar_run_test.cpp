@@ -1,6 +1,5 @@
 // `radvio sim` writes radar.csv and radar.yaml; same seed, same bytes; the radar can be disabled.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -9,6 +8,7 @@
 
 #include "rvio/sensors/radar/radar_io.h"
 #include "rvio/sensors/radar/radar_settings.h"
+#include "support/radvio_process.h"
 
 namespace {
 
@@ -22,21 +22,22 @@ std::string readFile(const fs::path& p) {
   return s.str();
 }
 
-fs::path runSim(const std::string& tag, const std::string& scenario, const std::string& extra) {
+fs::path runSim(const std::string& tag, const std::string& scenario,
+                const std::vector<std::string>& extra) {
   const fs::path out = fs::path(RVIO_TEST_TMP_DIR) / ("radar_run_" + tag);
   fs::remove_all(out);
-  const std::string cmd = std::string(RVIO_RADVIO_EXE) + " sim " + scenario + " --out " +
-                          out.string() + " " + extra + " > /dev/null";
-  const int status = std::system(cmd.c_str());
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  std::vector<std::string> args = {"sim", scenario, "--out", out.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto run = rvio::test_support::radvio(args);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
   return out / "radar_short";
 }
 
 const std::string kScenario = std::string(RVIO_SOURCE_DIR) + "/test/data/scenarios/radar_short.yaml";
 
 TEST(RadarRun, WritesRadarCsvAndYamlDeterministically) {
-  const fs::path a = runSim("a", kScenario, ""), b = runSim("b", kScenario, "");
-  const fs::path c = runSim("c", kScenario, "--seed 99");
+  const fs::path a = runSim("a", kScenario, {}), b = runSim("b", kScenario, {});
+  const fs::path c = runSim("c", kScenario, {"--seed", "99"});
   ASSERT_TRUE(fs::exists(a / "radar.csv"));
   ASSERT_TRUE(fs::exists(a / "radar.yaml"));
   const std::string csv = readFile(a / "radar.csv");
@@ -96,7 +97,7 @@ TEST(RadarRun, DisabledRadarWritesNoRadarFiles) {
   }
   fs::copy_file(fs::path(RVIO_SOURCE_DIR) / "test/data/scenarios/two_boxes.xml",
                 fs::path(RVIO_TEST_TMP_DIR) / "two_boxes.xml", fs::copy_options::overwrite_existing);
-  const fs::path d = runSim("disabled", tmp.string(), "");
+  const fs::path d = runSim("disabled", tmp.string(), {});
   EXPECT_TRUE(fs::exists(d / "imu.csv"));
   EXPECT_FALSE(fs::exists(d / "radar.csv"));
   EXPECT_FALSE(fs::exists(d / "radar.yaml"));
@@ -126,10 +127,9 @@ TEST(RadarRun, FogAndDarknessLeaveRadarScansByteIdentical) {
     }
     const fs::path out = dir / ("dataset" + std::to_string(k));
     fs::remove_all(out);
-    const std::string cmd = std::string(RVIO_RADVIO_EXE) + " record " + scenario.string() +
-                            " --out " + out.string() + " > /dev/null";
-    const int status = std::system(cmd.c_str());
-    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+    const auto run =
+        rvio::test_support::radvio({"record", scenario.string(), "--out", out.string()});
+    ASSERT_EQ(run.exit_code, 0) << run.output;
     radar.push_back(readFile(out / "radar0/data.csv"));
     std::vector<fs::path> pngs;
     for (const auto& e : fs::directory_iterator(out / "cam0/data")) pngs.push_back(e.path());
