@@ -15,6 +15,7 @@
 
 #include "command.h"
 #include "rvio/config/yaml_config.h"
+#include "rvio/process/process.h"
 
 namespace rvio::tools {
 namespace {
@@ -63,10 +64,8 @@ const CommandInfo* findCommand(const std::string& name) {
 
 /// Replaces this process by the sibling program holding `info`; returns only on failure.
 int runInSibling(const CommandInfo& info, int argc, char** argv) {
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   const std::filesystem::path sibling =
-      (ec ? std::filesystem::path(argv[0]).parent_path() : self.parent_path()) /
+      std::filesystem::path(process::selfExecutable(argv[0])).parent_path() /
       programFile(info.program);
   std::vector<char*> args(argv, argv + argc);
   args.push_back(nullptr);

@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 extern char** environ;
@@ -174,6 +175,12 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
   result.exit_code = child.wait();
   result.output = child.output();
   return result;
+}
+
+std::string selfExecutable(const std::string& fallback) {
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? fallback : p.string();
 }
 
 }  // namespace rvio::process

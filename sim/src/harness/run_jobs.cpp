@@ -73,12 +73,6 @@ std::string statusLine(const std::vector<RunJob>& jobs, double elapsed_s) {
 
 }  // namespace
 
-std::string selfExecutable() {
-  std::error_code ec;
-  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string("radvio") : p.string();
-}
-
 std::string scenarioNameOf(const std::string& file) {
   try {
     const YAML::Node n = YAML::LoadFile(file)["name"];

@@ -12,6 +12,7 @@
 #include "run_common.h"
 #include "rvio/estimator/odometry_overrides.h"
 #include "rvio/eval/results_table.h"
+#include "rvio/process/process.h"
 #include "rvio/sim/harness/expected_outcome.h"
 #include "rvio/sim/harness/run_jobs.h"
 
@@ -62,7 +63,7 @@ int runSuite(const SuiteArgs& args) {
   for (const std::string& f : files) {
     jobs.push_back(sim::makeRunJob(f, (fs::path(out) / "logs").string()));
   }
-  const double total = sim::runJobs(jobs, sim::selfExecutable(), run_args, args.jobs);
+  const double total = sim::runJobs(jobs, process::selfExecutable("radvio"), run_args, args.jobs);
 
   std::vector<std::string> dirs;
   int crashed = 0;

@@ -11,6 +11,7 @@
 #include "option_checks.h"
 #include "run_common.h"
 #include "rvio/eval/plots.h"
+#include "rvio/process/process.h"
 #include "rvio/sim/harness/run_jobs.h"
 #include "rvio/sim/harness/sweep.h"
 
@@ -101,7 +102,7 @@ int runSweep(const SweepArgs& args) {
               sim::sweepName(spec).c_str(), spec.parameter.c_str(), variants.size(),
               configs.size(), args.jobs, out.c_str());
   std::fflush(stdout);
-  const double wall = sim::runJobs(jobs, sim::selfExecutable(), run_args, args.jobs);
+  const double wall = sim::runJobs(jobs, process::selfExecutable("radvio"), run_args, args.jobs);
 
   const auto points = sim::collectSweepPoints(variants, runs.string(), configs);
   const sim::SweepTable table = sim::writeSweepTable(spec, points, configs, out);

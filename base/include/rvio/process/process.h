@@ -79,4 +79,7 @@ struct ProcessResult {
 /// spawn() with the output captured, then wait(). Throws as spawn() does.
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& working_dir = "");
 
+/// The running program's own file (/proc/self/exe); `fallback` if it cannot be read.
+std::string selfExecutable(const std::string& fallback);
+
 }  // namespace rvio::process

@@ -21,9 +21,6 @@ struct RunJob {
   double sim_s = 0, total_s = 0, wall_s = 0;
 };
 
-/// The running program's own path (/proc/self/exe), to spawn `radvio run` with.
-std::string selfExecutable();
-
 /// The `name:` of a scenario file, or the file's stem if it has none / cannot be read.
 std::string scenarioNameOf(const std::string& scenario_file);
 
