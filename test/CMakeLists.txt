@@ -1,4 +1,4 @@
-# Tests: one GoogleTest executable per *_test.cpp. The folder gives the ctest label:
+# Tests: one GoogleTest program per folder. The folder gives the ctest label:
 #   unit/<library>/  fast, no rendering of whole flights; each program links only <library>
 #                    (and what it depends on), so an estimator test cannot reach MuJoCo  (CI)
 #   unit/tools/      the radvio program's commands end to end on small inputs            (CI)
@@ -12,32 +12,34 @@ foreach(label unit scenario slow)
   add_custom_target(${label}_tests)
 endforeach()
 
-# rvio_add_tests(FOLDER LABEL LIBS...): a test program per FOLDER/*_test.cpp linking LIBS.
+# rvio_add_tests(FOLDER LABEL LIBS...): one test program for FOLDER/*_test.cpp, linking LIBS,
+# named after the folder (unit/estimator -> test_estimator, scenario -> test_scenario). One
+# program per folder rather than per file: a link of GoogleTest and the libraries per file was a
+# third of CI's build (docs/results/2026-12-24-ci-time.md). Test names stay Suite.Name in ctest.
 function(rvio_add_tests folder label)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
-  foreach(src ${test_sources})
-    get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src})
-    add_dependencies(${label}_tests ${name})
-    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    rvio_target_defaults(${name})
-    target_compile_definitions(${name} PRIVATE
-      RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      RVIO_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
-      RVIO_RADVIO_EXE="$<$<TARGET_EXISTS:radvio>:$<TARGET_FILE:radvio>>")
-    if(TARGET radvio)
-      add_dependencies(${name} radvio)
-    endif()
-    set_property(GLOBAL APPEND PROPERTY RVIO_TEST_PROGRAMS ${name})
-    # NO_PRETTY_VALUES: a TEST_P case is named by its instantiation's name generator alone
-    # (Paper/ShortScenario.MeetsItsExpectedOutcome/forest1), without "# GetParam() = ...".
-    gtest_discover_tests(${name}
-      NO_PRETTY_VALUES
-      PROPERTIES LABELS ${label}
-      DISCOVERY_TIMEOUT 60
-      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  endforeach()
+  get_filename_component(name ${folder} NAME)
+  set(name test_${name})
+  add_executable(${name} ${test_sources})
+  add_dependencies(${label}_tests ${name})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  rvio_target_defaults(${name})
+  target_compile_definitions(${name} PRIVATE
+    RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RVIO_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+    RVIO_RADVIO_EXE="$<$<TARGET_EXISTS:radvio>:$<TARGET_FILE:radvio>>")
+  if(TARGET radvio)
+    add_dependencies(${name} radvio)
+  endif()
+  set_property(GLOBAL APPEND PROPERTY RVIO_TEST_PROGRAMS ${name})
+  # NO_PRETTY_VALUES: a TEST_P case is named by its instantiation's name generator alone
+  # (Paper/ShortScenario.MeetsItsExpectedOutcome/forest1), without "# GetParam() = ...".
+  gtest_discover_tests(${name}
+    NO_PRETTY_VALUES
+    PROPERTIES LABELS ${label}
+    DISCOVERY_TIMEOUT 60
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)

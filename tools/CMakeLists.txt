@@ -11,18 +11,22 @@ add_library(radvio_cli STATIC radvio/main.cpp radvio/option_checks.cpp radvio/ru
 target_include_directories(radvio_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/radvio)
 target_link_libraries(radvio_cli PUBLIC CLI11::CLI11 pipeline stream eval process)
 rvio_target_defaults(radvio_cli)
+# CLI11 is header-only and heavy (about 3 s of every file that includes it): parsed once per target.
+target_precompile_headers(radvio_cli PRIVATE <CLI/CLI.hpp>)
 target_compile_definitions(radvio_cli PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB radvio_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/radvio/cmd_*.cpp)
 add_executable(radvio ${radvio_sources})
 target_link_libraries(radvio PRIVATE radvio_cli)
 rvio_target_defaults(radvio)
+target_precompile_headers(radvio PRIVATE <CLI/CLI.hpp>)
 target_compile_definitions(radvio PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB radvio_sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/radvio/sim/cmd_*.cpp)
 add_executable(radvio-sim ${radvio_sim_sources})
 target_link_libraries(radvio-sim PRIVATE radvio_cli harness)
 rvio_target_defaults(radvio-sim)
+target_precompile_headers(radvio-sim PRIVATE <CLI/CLI.hpp>)
 target_compile_definitions(radvio-sim PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               RVIO_SIMULATOR_PROGRAM=1)
 add_dependencies(radvio radvio-sim)
