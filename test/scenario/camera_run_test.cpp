@@ -18,7 +18,7 @@ fs::path runSim(const std::string& scenario) {
   const fs::path out = fs::path(RVIO_TEST_TMP_DIR) / "camera_runs";
   const auto run = rvio::test_support::radvio(
       {"sim", std::string(RVIO_SOURCE_DIR) + "/test/data/scenarios/" + scenario + ".yaml", "--out",
-       out.string(), "--save-images", "--preview"});
+       out.string(), "--save-images", "--preview", "--force"});
   EXPECT_EQ(run.exit_code, 0) << run.output;
   return out / scenario;
 }

@@ -16,7 +16,7 @@ TEST_P(PaperScenario, MeetsItsExpectedOutcome) {
   const std::string out = std::string(RVIO_TEST_TMP_DIR) + "/paper_scenarios";
   std::filesystem::create_directories(out);
   const rvio::process::ProcessResult r = rvio::process::runProcess(
-      {RVIO_RADVIO_EXE, "run", file, "--out", out, "--check", "--no-figures"});
+      {RVIO_RADVIO_EXE, "run", file, "--out", out, "--check", "--no-figures", "--force"});
   EXPECT_EQ(r.exit_code, 0) << r.output;  // 3: an expectation not met (listed in the output)
 }
 

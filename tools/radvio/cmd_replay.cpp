@@ -1,7 +1,6 @@
 // radvio replay DATASET: the unchanged estimator on a recording, writing the run folder of
 // `radvio run` (TUM files, metrics against the dataset's ground truth when it has one, figures).
 #include <chrono>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -19,7 +18,7 @@ struct ReplayArgs {
   std::string configs = "rio,vio,radvio,rrxio";
   std::optional<std::string> name;
   std::optional<int> jobs;
-  bool save_features = false, no_figures = false, no_faults = false;
+  bool save_features = false, no_figures = false, no_faults = false, force = false;
   EstimatorArgs estimator;
 };
 
@@ -39,9 +38,16 @@ int runReplay(const ReplayArgs& args) {
     }
     // the recording's prior (its scenario's), unless the command line gives one
     settings = estimatorSettings(args.estimator, dataset.info().estimator);
-    sim::RunPipeline pipeline(configs, dataset.calibration(), settings, jobs);
     const std::string name = args.name.value_or(dataset.info().name);
-    if (args.save_features) pipeline.saveFeatureImages(args.out + "/" + name);
+    if (const std::string problem = eval::folderNameProblem(name); !problem.empty()) {
+      throw std::runtime_error(args.name ? "--name " + problem
+                                         : args.dataset + "/dataset.yaml: name " + problem +
+                                               " (--name NAME gives another)");
+    }
+    sim::RunPipeline pipeline(configs, dataset.calibration(), settings, jobs);
+    // refused before estimating, not after it
+    eval::OutputFolder folder = claimRunFolder(args.out, name, args.force);
+    if (args.save_features) pipeline.saveFeatureImages(folder.path());
     // the recorded scenario's faults, damaging the stream as in its live run
     const sim::FaultSettings no_faults;
     const sim::FaultSettings& recorded = args.no_faults ? no_faults : dataset.info().faults;
@@ -72,13 +78,14 @@ int runReplay(const ReplayArgs& args) {
       run.radar_extrinsic_truth = truth;
     }
     if (run.ground_truth.empty()) {
-      std::filesystem::create_directories(args.out + "/" + run.scenario);
       for (const auto& o : pipeline.outputs()) {
-        eval::writeTum(args.out + "/" + run.scenario + "/" + o.name + ".tum", o.estimate);
+        eval::writeTum(folder.path() + "/" + o.name + ".tum", o.estimate);
       }
+      folder.complete();
       return 0;
     }
-    finishRun(args.out + "/" + run.scenario, run, pipeline, !args.no_figures);
+    finishRun(folder.path(), run, pipeline, !args.no_figures);
+    folder.complete();
     std::printf("  replay: %.3f s wall for %zu IMU samples, %zu images, %zu radar scans\n", wall_s,
                 dataset.imuSamples(), dataset.images(), dataset.radarScans());
     return 0;
@@ -112,6 +119,7 @@ CommandRun defineReplay(CLI::App& cmd) {
                "write each image with the tracked features drawn on it (PNG) into\n"
                "DIR/<name>/features/<config>/");
   cmd.add_flag("--no-figures", args->no_figures, "skip the matplotlib figures");
+  addForceOption(cmd, args->force);
   cmd.add_flag("--no-faults", args->no_faults,
                "ignore the recorded scenario's faults: (dataset.yaml) and replay\n"
                "the undamaged stream");

@@ -102,6 +102,31 @@ sim::EstimatorSettings estimatorSettings(const EstimatorArgs& args, sim::Estimat
   return base;
 }
 
+void addForceOption(CLI::App& cmd, bool& force) {
+  cmd.add_flag("--force", force,
+               "replace an earlier complete run in the output folder: only the files\n"
+               "its manifest.txt lists are removed (docs/run-folders.md)");
+}
+
+namespace {
+eval::OutputFolder noteReplaced(eval::OutputFolder folder) {
+  if (folder.replaced() == eval::FolderState::kIncomplete) {
+    std::cerr << "note: " << folder.path() << " held a run that did not finish: replaced\n";
+  } else if (folder.replaced() == eval::FolderState::kComplete) {
+    std::cerr << "note: " << folder.path() << " held an earlier run: its files removed (--force)\n";
+  }
+  return folder;
+}
+}  // namespace
+
+eval::OutputFolder claimRunFolder(const std::string& parent, const std::string& name, bool force) {
+  return noteReplaced(eval::OutputFolder::inside(parent, name, force));
+}
+
+eval::OutputFolder claimFolder(const std::string& dir, bool force, const std::string& what) {
+  return noteReplaced(eval::OutputFolder::at(dir, force, what));
+}
+
 void printFaultReport(const sim::FaultCounts& counts) {
   std::string line;
   for (const auto& [name, n] : counts) line += " " + name + "=" + std::to_string(n);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "command.h"
+#include "rvio/eval/run_folder.h"
 #include "rvio/sim/pipeline/run_pipeline.h"
 #include "rvio/sim/stream/faults.h"
 
@@ -40,6 +41,14 @@ extern const char* const kEstimatorConfigHelp;
 /// --estimator-config file.
 sim::EstimatorSettings estimatorSettings(const EstimatorArgs& args,
                                          sim::EstimatorSettings base = {});
+
+/// Declares --force: replace an earlier complete run in the output folder (docs/run-folders.md).
+void addForceOption(CLI::App& cmd, bool& force);
+/// Claims the output folder `parent`/`name` (eval::OutputFolder::inside), saying on stderr when
+/// it replaces an earlier run. Throws eval::OutputFolderError.
+eval::OutputFolder claimRunFolder(const std::string& parent, const std::string& name, bool force);
+/// The same for a folder given whole (`radvio record --out DATASET`).
+eval::OutputFolder claimFolder(const std::string& dir, bool force, const std::string& what);
 
 /// Prints "  faults injected: name=n ..." (or that none happened).
 void printFaultReport(const sim::FaultCounts& counts);

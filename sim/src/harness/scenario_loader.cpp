@@ -2,8 +2,8 @@
 // sensor_settings.h).
 #include <cmath>
 #include <filesystem>
-#include <regex>
 
+#include "rvio/eval/run_folder.h"
 #include "scenario_sections.h"
 
 namespace rvio::sim {
@@ -23,8 +23,11 @@ Scenario readScenario(const YAML::Node& root, config::Diagnostics& diag, const s
   Scenario s;
   if (!root.IsDefined() || root.IsNull()) return s;  // the load already reported it
   config::MapReader r(root, "", diag);
-  if (r.required("name", s.name) && !std::regex_match(s.name, std::regex("[A-Za-z0-9_.-]+"))) {
-    r.fail("name", "must be a folder name of letters, digits, '_', '-' or '.', got '" + s.name + "'");
+  if (r.required("name", s.name)) {
+    // the run folder's name (DIR/<name>/): never a path, never long enough to hurt
+    if (const std::string problem = eval::folderNameProblem(s.name); !problem.empty()) {
+      r.fail("name", problem);
+    }
   }
   r.optional("seed", s.seed);
   r.optional("duration_s", s.duration_s, config::range(0.001, 86400.0));

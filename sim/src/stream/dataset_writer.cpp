@@ -46,8 +46,13 @@ DatasetWriter::DatasetWriter(const std::string& dir, const DatasetInfo& info,
   f.dir = dir;
   f.png = std::make_unique<dataset::GrayPngEncoder>(png_compression_level);
   std::error_code ec;
+  // never over another dataset: what was there is not ours to remove (radvio record claims an
+  // empty folder first, docs/run-folders.md)
   for (const char* old : {"imu0", "cam0", "radar0", "state_groundtruth_estimate0", "dataset.yaml"}) {
-    fs::remove_all(fs::path(dir) / old, ec);
+    if (fs::exists(fs::symlink_status(fs::path(dir) / old, ec))) {
+      throw DatasetError(dir + ": already holds " + old + ": a dataset is written only into an "
+                         "empty folder (nothing was changed)");
+    }
   }
   fs::create_directories(fs::path(dir) / "imu0", ec);
   if (ec) throw DatasetError(dir + ": cannot create the dataset folder: " + ec.message());

@@ -15,6 +15,7 @@ struct RecordArgs {
   std::string scenario_file, out;
   std::optional<uint64_t> seed;
   int png_compression = sim::DatasetWriter::kDefaultPngCompressionLevel;
+  bool force = false;
 };
 
 int runRecord(const RecordArgs& args) {
@@ -24,6 +25,8 @@ int runRecord(const RecordArgs& args) {
                 "scenario's faults:, which radvio replay applies (--no-faults: it does not)\n");
   }
   if (args.seed) scenario.seed = *args.seed;
+  // a folder holding anything we did not write is refused: record never removes a dataset
+  eval::OutputFolder folder = claimFolder(args.out, args.force, "dataset folder");
   const std::string& dir = args.out;
   // dataset.yaml needs the flight's length and duration: written again after the flight
   sim::DatasetWriter writer(dir, sim::DatasetInfo{}, sim::scenarioCalibration(scenario),
@@ -32,6 +35,7 @@ int runRecord(const RecordArgs& args) {
   for (const sim::GroundTruthState& g : flight.ground_truth) writer.addGroundTruth(g);
   writer.finish();
   sim::writeDatasetInfo(dir, sim::datasetInfo(scenario, flight));
+  folder.complete();
   const double minutes = flight.duration_s / 60.0;
   std::printf("%s: %.1f s flown in %.1f s wall (%.2fx real time); %llu IMU samples, %llu images, "
               "%llu radar scans; %.1f MB (%.1f MB per minute of flight)\n",
@@ -53,6 +57,7 @@ CommandRun defineRecord(CLI::App& cmd) {
       ->type_name("DATASET")
       ->required();
   addSeedOption(cmd, args->seed);
+  addForceOption(cmd, args->force);
   cmd.add_option("--png-compression", args->png_compression,
                  "0 (default): images stored uncompressed in their PNGs, fastest\n"
                  "replay; 1-12: deflated (libdeflate's levels), ~40 % smaller\n"

@@ -29,7 +29,7 @@ struct RunArgs {
   std::string configs = "rio,vio,radvio,rrxio";
   std::optional<uint64_t> seed;
   std::optional<std::string> progress_file;
-  bool no_figures = false, save_features = false, check = false;
+  bool no_figures = false, save_features = false, check = false, force = false;
   EstimatorArgs estimator;
 };
 
@@ -39,7 +39,9 @@ int runRun(const RunArgs& args) {
   if (args.seed) scenario.seed = *args.seed;
   scenario.estimator = estimatorSettings(args.estimator, scenario.estimator);
   sim::RunPipeline pipeline(configs, sim::scenarioCalibration(scenario), scenario.estimator);
-  if (args.save_features) pipeline.saveFeatureImages(args.out + "/" + scenario.name);
+  // refused before the flight, not after it
+  eval::OutputFolder folder = claimRunFolder(args.out, scenario.name, args.force);
+  if (args.save_features) pipeline.saveFeatureImages(folder.path());
   sim::FaultInjector faults(scenario.faults, scenario.seed, pipeline);
   const sim::FlightRecord flight =
       sim::flyScenario(scenario, faults, [&](const sim::FlightProgress& fp) {
@@ -51,8 +53,8 @@ int runRun(const RunArgs& args) {
                                        flight.ground_truth, flight.realTimeFactor());
   run.faults = faults.counts();
   if (scenario.faults.any()) printFaultReport(faults.counts());
-  const eval::RunMetrics m =
-      finishRun(args.out + "/" + scenario.name, run, pipeline, !args.no_figures);
+  const eval::RunMetrics m = finishRun(folder.path(), run, pipeline, !args.no_figures);
+  folder.complete();
   std::printf("  flight: %.1f s in %.1f s wall, %llu IMU samples, %llu images, %llu radar scans\n",
               flight.duration_s, flight.wall_s,
               static_cast<unsigned long long>(flight.imu_samples),
@@ -88,6 +90,7 @@ CommandRun defineRun(CLI::App& cmd) {
   cmd.add_flag("--save-features", args->save_features,
                "write each image with the tracked features drawn on it (PNG) into\n"
                "DIR/<name>/features/<config>/");
+  addForceOption(cmd, args->force);
   cmd.add_flag("--check", args->check, "exit 3 if the scenario's expected outcome is not met");
   addEstimatorOptions(cmd, args->estimator);
   return [args] { return runRun(*args); };

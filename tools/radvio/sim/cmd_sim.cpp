@@ -26,7 +26,7 @@ struct SimArgs {
   std::string scenario_file;
   std::string out = "runs";
   std::optional<uint64_t> seed;
-  bool save_images = false, preview = false;
+  bool save_images = false, preview = false, force = false;
 };
 
 int runSim(const SimArgs& args) {
@@ -38,7 +38,9 @@ int runSim(const SimArgs& args) {
   sim::SimOutputs outputs;
   outputs.save_images = args.save_images;
   outputs.preview = args.preview;
+  eval::OutputFolder folder = claimRunFolder(args.out, scenario.name, args.force);
   const sim::SimRunSummary r = sim::runSimToFolder(scenario, args.out, info, outputs);
+  folder.complete();
   std::printf("%s: %.1f s flown in %.3f s wall (%.1fx real time), %llu IMU samples, "
               "%llu radar scans (%.1f points/scan), %llu camera frames, tracking RMS %.3f m\n",
               r.folder.c_str(), r.sim_duration_s, r.flight_wall_s, r.real_time_factor,
@@ -60,6 +62,7 @@ CommandRun defineSim(CLI::App& cmd) {
       ->type_name("DIR")
       ->capture_default_str();
   addSeedOption(cmd, args->seed);
+  addForceOption(cmd, args->force);
   cmd.add_flag("--save-images", args->save_images,
                "render the camera; write cam0/<t_ns>.png, cam0.csv and camchain.yaml");
   cmd.add_flag("--preview", args->preview,

@@ -14,6 +14,7 @@
 
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,73 @@ inline constexpr const char* kGroundTruthAtStampsDir = "groundtruth_at_stamps";
 RunMetrics writeRunFolder(const std::string& dir,
                           const RunOutput& run,
                           EvaluationOptions options = {});
+
+// ---- output folders (docs/run-folders.md) ----
+
+/// The longest name of a run or dataset folder.
+inline constexpr size_t kMaxFolderNameLength = 64;
+/// "" when `name` may name a folder inside --out: 1..64 letters, digits, '_', '-' and '.', not
+/// starting with '.' (so never "." or ".." and never a path); else what is wrong, with what is
+/// allowed.
+std::string folderNameProblem(const std::string& name);
+
+/// The file listing what a program of ours wrote into an output folder.
+inline constexpr const char* kManifestFile = "manifest.txt";
+
+/// An output folder that cannot be claimed: its message names the folder and what to do.
+class OutputFolderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What a folder holds before a run claims it.
+enum class FolderState {
+  kEmpty,       ///< absent, or an empty folder
+  kComplete,    ///< an earlier run of ours, finished: its manifest lists every file it wrote
+  kIncomplete,  ///< a run of ours that did not finish (crashed or killed): all it holds is its own
+  kForeign,     ///< files no run of ours listed (or a manifest.txt that is not ours)
+};
+FolderState folderState(const std::string& dir);
+/// True when `dir` holds the complete output of a run (what a campaign does not fly again).
+inline bool isCompleteOutputFolder(const std::string& dir) {
+  return folderState(dir) == FolderState::kComplete;
+}
+
+/// A folder this process writes its output into (docs/run-folders.md). Claiming it takes an
+/// exclusive lock on it (released when the object goes, or the process dies) and writes a
+/// manifest saying "writing"; complete() lists every file then in the folder and marks it
+/// complete, last. A claim
+///   - creates an absent folder, takes an empty one;
+///   - replaces an incomplete one of ours (a crashed run's: it was empty when that run began);
+///   - refuses a complete one unless `force`, and with `force` removes exactly the files and
+///     folders its manifest lists, after checking that the folder holds nothing else;
+///   - refuses a folder holding anything no run of ours wrote, and one another process is writing.
+class OutputFolder {
+ public:
+  /// Claims `parent`/`name`: `name` must pass folderNameProblem, and the folder must resolve
+  /// (symbolic links followed) to a path inside `parent`. `what` names it in messages ("run
+  /// folder"). Throws OutputFolderError.
+  static OutputFolder inside(const std::string& parent, const std::string& name, bool force,
+                             const std::string& what = "run folder");
+  /// Claims `dir` itself (e.g. a dataset folder).
+  static OutputFolder at(const std::string& dir, bool force, const std::string& what = "folder");
+
+  OutputFolder(OutputFolder&& other) noexcept;
+  OutputFolder& operator=(OutputFolder&&) = delete;
+  ~OutputFolder();
+
+  const std::string& path() const { return path_; }
+  /// What the claim found (kIncomplete or kComplete: an earlier run was replaced).
+  FolderState replaced() const { return replaced_; }
+  /// Writes the manifest listing every file and folder now inside, marked complete (last).
+  void complete();
+
+ private:
+  OutputFolder(std::string path, bool force, const std::string& what);
+  std::string path_;
+  int lock_fd_ = -1;
+  FolderState replaced_ = FolderState::kEmpty;
+};
 
 void writeRadarUpdatesCsv(const std::string& path, const std::vector<RadarUpdateRecord>& rows);
 void writeExtrinsicsCsv(const std::string& path, const std::vector<ExtrinsicRecord>& rows);

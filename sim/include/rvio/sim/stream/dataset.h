@@ -92,8 +92,10 @@ struct GroundTruthState {
   Eigen::Vector3d b_a = Eigen::Vector3d::Zero();
 };
 
-/// Writes a dataset while the stream passes through it. The folder is created; files of an older
-/// dataset in it are replaced. Throws DatasetError naming a path that cannot be written.
+/// Writes a dataset while the stream passes through it. The folder is created; one that already
+/// holds a dataset's files (imu0/, cam0/, ..., dataset.yaml) is refused, never overwritten
+/// (`radvio record` claims an empty folder first, docs/run-folders.md). Throws DatasetError naming
+/// a path that cannot be written.
 ///
 /// Images are 8-bit grayscale PNGs. `png_compression_level` 0 (the default) stores the pixels
 /// uncompressed inside the PNG: the folder is ~1.6x larger (noisy rendered frames barely
