@@ -1,5 +1,6 @@
 #include "rvio/estimator/estimator_config.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,6 +14,10 @@ using config::nonNegative;
 using config::positive;
 
 namespace {
+
+// larger than any camera the estimator is meant for (a 64-megapixel frame)
+constexpr int kMaxImageSidePx = 8192;
+constexpr double kMaxBorderPx = 1000.0;
 
 void readExtrinsics(MapReader& r, const std::string& q_key, const std::string& p_key,
                     SensorExtrinsics& e) {
@@ -80,7 +85,7 @@ void readVision(MapReader r, VisionConfig& v) {
   r.optional("num_buckets", v.num_buckets, intRange(2, 10000));
   r.optional("bucket_radius_px", v.bucket_radius_px, positive());
   r.optional("detect_below_fraction", v.detect_below_fraction, range(0.0, 1.0));
-  r.optional("border_px", v.border_px, nonNegative());
+  r.optional("border_px", v.border_px, range(0.0, kMaxBorderPx));
   r.optional("tracking_upper", v.tracking_upper, range(0.0, 1.0));
   r.optional("tracking_lower", v.tracking_lower, range(0.0, 1.0));
   r.optional("min_good_fraction", v.min_good_fraction, range(0.0, 1.0));
@@ -113,22 +118,37 @@ void EstimatorConfig::validate() const {
         << vision::kMaxPyramidLevels << "; ";
   }
   if (vision.patch_size != vision::kPatchSize) err << "vision.patch_size must be 6; ";
-  if (!(imu_only_step_s > 0)) err << "imu_only_step_s must be > 0; ";
-  if (!(max_measurement_latency_s >= 0)) err << "max_measurement_latency_s must be >= 0; ";
+  if (!(imu_only_step_s >= 1e-4 && imu_only_step_s <= 1.0)) {
+    err << "imu_only_step_s must be in [0.0001, 1] s; ";
+  }
+  if (!(max_measurement_latency_s >= 0 && max_measurement_latency_s <= 10.0)) {
+    err << "max_measurement_latency_s must be in [0, 10] s; ";
+  }
+  if (camera.width > kMaxImageSidePx || camera.height > kMaxImageSidePx) {
+    err << "camera width and height at most " << kMaxImageSidePx << " px; ";
+  }
+  // a border that leaves no pixel switches vision off without a word
+  if (vision.enabled && !(2.0 * vision.border_px < std::min(camera.width, camera.height))) {
+    const int side = std::min(camera.width, camera.height);
+    err << "vision.border_px (" << vision.border_px << ") must leave pixels inside the "
+        << camera.width << "x" << camera.height << " image: < " << side / 2.0 << "; ";
+  }
   if (!err.str().empty()) throw std::invalid_argument("invalid estimator configuration: " + err.str());
 }
 
 void readEstimatorConfig(MapReader& r, EstimatorConfig& out) {
   r.optional("max_features", out.filter.max_features, config::intRange(0, 200));
   r.optional("estimate_camera_extrinsics", out.filter.estimate_camera_extrinsics);
-  r.optional("imu_only_step_s", out.imu_only_step_s, positive());
-  r.optional("max_measurement_latency_s", out.max_measurement_latency_s, nonNegative());
+  // an IMU-only output every 0.1 ms .. 1 s: a smaller step is a loop without end, a larger one
+  // integrates the IMU blind for seconds
+  r.optional("imu_only_step_s", out.imu_only_step_s, config::range(1e-4, 1.0));
+  r.optional("max_measurement_latency_s", out.max_measurement_latency_s, config::range(0.0, 10.0));
   {
     MapReader c = r.map("camera");
-    c.optional("width", out.camera.width, config::positiveInt());
-    c.optional("height", out.camera.height, config::positiveInt());
-    c.optional("fx", out.camera.fx, positive());
-    c.optional("fy", out.camera.fy, positive());
+    c.optional("width", out.camera.width, config::intRange(1, kMaxImageSidePx));
+    c.optional("height", out.camera.height, config::intRange(1, kMaxImageSidePx));
+    c.optional("fx", out.camera.fx, config::range(1e-3, 1e6));
+    c.optional("fy", out.camera.fy, config::range(1e-3, 1e6));
     c.optional("cx", out.camera.cx);
     c.optional("cy", out.camera.cy);
     readExtrinsics(c, "q_BC_xyzw", "p_BC_B", out.filter.camera);

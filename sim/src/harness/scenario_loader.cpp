@@ -1,6 +1,7 @@
 // The top level of a scenario file; the sections have their own readers (scenario_sections.h,
 // sensor_settings.h).
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "rvio/eval/run_folder.h"
@@ -17,6 +18,40 @@ void checkDivides(config::MapReader& r, const std::string& key, double rate_hz, 
   if (rate_hz > 0 && std::abs(ratio - std::round(ratio)) > 1e-9) {
     r.fail(key, "must divide physics_rate_hz (" + std::to_string(physics_hz) + ") evenly: " + what);
   }
+}
+
+// The longest flight a scenario may ask for, and the most memory a run of it may need.
+constexpr double kMaxFlightS = 86'400.0;
+constexpr double kMaxRunMemoryBytes = 16e9;
+
+// The flight's duration before the trajectory is built: duration_s, or the path flown at
+// speed_mps plus the holds (the trajectory's own time is a little longer: it accelerates).
+double estimatedFlightS(const Scenario& s) {
+  if (s.duration_s > 0) return s.duration_s;
+  const TrajectorySettings& t = s.trajectory;
+  const std::vector<Eigen::Vector3d> points =
+      t.type == "figure_eight"
+          ? figureEightWaypoints(t.center, t.size_m.x(), t.size_m.y(), t.height_variation_m, t.laps)
+          : t.waypoints;
+  double length = 0.0;
+  for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length / t.speed_mps + 2.0 * t.hold_s + 1.0;
+}
+
+// What a run keeps for the whole flight: the ground truth, and per configuration its estimate
+// (an output per IMU sample, image and radar scan); plus a few images in flight.
+double estimatedRunMemoryBytes(const Scenario& s, double flight_s) {
+  constexpr double kConfigurations = 4, kBytesPerState = 160, kBytesPerPose = 120;
+  double outputs_hz = s.sensors.imu.rate_hz;
+  double image_bytes = 0.0;
+  if (s.sensors.camera) {
+    outputs_hz += s.sensors.camera->rate_hz;
+    image_bytes = 64.0 * s.sensors.camera->width * s.sensors.camera->height;
+  }
+  if (s.sensors.radar.enabled) outputs_hz += s.sensors.radar.params.rate_hz;
+  return flight_s * (s.groundtruth_rate_hz * kBytesPerState +
+                     kConfigurations * outputs_hz * kBytesPerPose) +
+         image_bytes;
 }
 
 Scenario readScenario(const YAML::Node& root, config::Diagnostics& diag, const std::string& base) {
@@ -66,6 +101,26 @@ Scenario readScenario(const YAML::Node& root, config::Diagnostics& diag, const s
   readFaultSettings(faults, s.faults);
   config::MapReader expected = r.map("expected");
   readExpectedOutcome(expected, s.expected);
+  // bounds of the whole, once every value is valid
+  const bool has_path = s.trajectory.type == "figure_eight" || !s.trajectory.waypoints.empty();
+  if (diag.issues().empty() && has_path) {
+    const double flight_s = estimatedFlightS(s);
+    const double bytes = estimatedRunMemoryBytes(s, flight_s);
+    char figures[160];
+    if (!(flight_s <= kMaxFlightS)) {
+      std::snprintf(figures, sizeof figures, "%.0f s (%.1f h)", flight_s, flight_s / 3600.0);
+      r.fail(s.duration_s > 0 ? "duration_s" : "trajectory",
+             std::string("gives a flight of about ") + figures + "; at most 86400 s (24 h): set "
+             "duration_s, fewer or closer waypoints, or a higher speed_mps");
+    } else if (!(bytes <= kMaxRunMemoryBytes)) {
+      std::snprintf(figures, sizeof figures, "%.1f GB for %.0f s of flight", bytes / 1e9,
+                    flight_s);
+      r.fail("groundtruth_rate_hz",
+             std::string("with the sensor rates, a run would need about ") + figures +
+             " (ground truth and four estimates kept in memory); at most 16 GB: lower the "
+             "rates or fly shorter");
+    }
+  }
   r.finish();
   return s;
 }

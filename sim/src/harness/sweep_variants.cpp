@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -17,6 +16,19 @@ namespace rvio::sim {
 namespace {
 
 namespace fs = std::filesystem;
+
+// --param, --set and each value: far longer than any key path or number (the whole command
+// line is checked before anything is parsed)
+constexpr size_t kMaxSweepTextLength = 256;
+
+bool isKeyCharacter(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+std::string shortened(const std::string& text) {
+  return text.size() <= 40 ? text : text.substr(0, 40) + "... (" + std::to_string(text.size()) +
+                                        " characters)";
+}
 
 std::vector<std::string> splitList(const std::string& list, char sep) {
   std::vector<std::string> out;
@@ -42,9 +54,14 @@ std::string keysOf(const YAML::Node& map) {
 /// Sets `path` (dotted) in `root` to the scalar `value`; a problem is appended if it cannot be.
 void setPath(YAML::Node root, const std::string& path, const std::string& value,
              std::vector<std::string>& problems) {
+  if (path.size() > kMaxSweepTextLength || value.size() > kMaxSweepTextLength) {
+    problems.push_back("'" + shortened(path) + "=" + shortened(value) + "': a key path or value "
+                       "has at most " + std::to_string(kMaxSweepTextLength) + " characters");
+    return;
+  }
   const std::vector<std::string> keys = splitList(path, '.');
   for (const std::string& k : keys) {
-    if (k.empty() || !std::regex_match(k, std::regex("[A-Za-z0-9_]+"))) {
+    if (k.empty() || !std::all_of(k.begin(), k.end(), isKeyCharacter)) {
       problems.push_back("'" + path + "' is not a dotted key path (e.g. trajectory.speed_mps)");
       return;
     }
@@ -90,8 +107,12 @@ void addOnce(std::vector<std::string>& lines, const std::string& line) {
   if (std::find(lines.begin(), lines.end(), line) == lines.end()) lines.push_back(line);
 }
 
-std::string sanitized(const std::string& value) {
-  return std::regex_replace(value, std::regex("[^A-Za-z0-9_.-]"), "_");
+// The value as part of a run name: every character but letters, digits, '_', '.', '-' becomes '_'.
+std::string sanitized(std::string value) {
+  for (char& c : value) {
+    if (!isKeyCharacter(c) && c != '.' && c != '-') c = '_';
+  }
+  return value;
 }
 
 }  // namespace
@@ -101,7 +122,11 @@ std::vector<std::string> splitSweepValues(const std::string& list) {
   if (values.empty()) throw SweepError("--values: no values given (e.g. --values 2,4,6)");
   std::set<std::string> seen;
   for (const std::string& v : values) {
-    if (v.empty()) throw SweepError("--values: an empty value in '" + list + "'");
+    if (v.empty()) throw SweepError("--values: an empty value in '" + shortened(list) + "'");
+    if (v.size() > kMaxSweepTextLength) {
+      throw SweepError("--values: the value '" + shortened(v) + "' is longer than " +
+                       std::to_string(kMaxSweepTextLength) + " characters");
+    }
     if (!seen.insert(v).second) throw SweepError("--values: '" + v + "' is given twice");
   }
   return values;

@@ -5,6 +5,23 @@
 
 namespace rvio::sim {
 
+namespace {
+
+// Far beyond any scene (scenes are at most a few hundred metres), near enough that every
+// derived time and spline coefficient stays a sane double.
+constexpr double kMaxCoordinateM = 10'000.0;
+// A spline per segment: enough for any lawn-mower survey, small enough to allocate.
+constexpr size_t kMaxWaypoints = 1000;
+
+std::string withinProblem(const Eigen::Vector3d& p) {
+  if (!p.allFinite() || p.cwiseAbs().maxCoeff() > kMaxCoordinateM) {
+    return "must have finite coordinates within ±10000 m (10 km)";
+  }
+  return "";
+}
+
+}  // namespace
+
 void readTrajectorySettings(config::MapReader& r, TrajectorySettings& t) {
   r.optional("type", t.type, config::oneOf({"waypoints", "figure_eight"}));
   r.optional("speed_mps", t.speed_mps, config::range(0.01, 30.0));
@@ -17,6 +34,9 @@ void readTrajectorySettings(config::MapReader& r, TrajectorySettings& t) {
     const std::string key = r.path() + ".waypoints";
     if (!wps.IsSequence() || wps.size() == 0) {
       r.diagnostics().add(wps, key, "expected a non-empty list of points [x, y, z]");
+    } else if (wps.size() > kMaxWaypoints) {
+      r.diagnostics().add(wps, key, "has " + std::to_string(wps.size()) + " points; at most " +
+                                        std::to_string(kMaxWaypoints));
     } else {
       t.waypoints.clear();
       for (size_t i = 0; i < wps.size(); ++i) {
@@ -24,6 +44,8 @@ void readTrajectorySettings(config::MapReader& r, TrajectorySettings& t) {
         if (!config::convertNode(wps[i], p)) {
           r.diagnostics().add(wps[i], key + "[" + std::to_string(i) + "]",
                               "expected a list of 3 numbers [x, y, z]");
+        } else if (const std::string far = withinProblem(p); !far.empty()) {
+          r.diagnostics().add(wps[i], key + "[" + std::to_string(i) + "]", far);
         } else if (!t.waypoints.empty() && (p - t.waypoints.back()).norm() < 1e-3) {
           r.diagnostics().add(wps[i], key + "[" + std::to_string(i) + "]",
                               "repeats the previous waypoint (they must be >= 1 mm apart)");
@@ -33,11 +55,14 @@ void readTrajectorySettings(config::MapReader& r, TrajectorySettings& t) {
       }
     }
   }
-  r.optional("center", t.center);
+  if (r.optional("center", t.center)) {
+    if (const std::string far = withinProblem(t.center); !far.empty()) r.fail("center", far);
+  }
   std::vector<double> size{t.size_m.x(), t.size_m.y()};
   if (r.optional("size_m", size)) {
-    if (size.size() != 2 || !(size[0] > 0) || !(size[1] > 0)) {
-      r.fail("size_m", "must be a list of 2 numbers > 0 [x, y]");
+    if (size.size() != 2 || !(size[0] > 0) || !(size[1] > 0) || !(size[0] <= kMaxCoordinateM) ||
+        !(size[1] <= kMaxCoordinateM)) {
+      r.fail("size_m", "must be a list of 2 numbers in (0, 10000] m [x, y]");
     } else {
       t.size_m = Eigen::Vector2d(size[0], size[1]);
     }

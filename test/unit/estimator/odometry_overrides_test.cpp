@@ -96,5 +96,34 @@ TEST(OdometryOverrides, BadKeysAndTypesNameFileLineAndKey) {
   }
 }
 
+// Values that once switched a configuration off or ran without end are refused with their range.
+TEST(OdometryOverrides, ValuesThatSwitchAConfigurationOffAreRefusedWithTheirRange) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"imu_only_step_s: 1e-12\n", "'imu_only_step_s' must be a number in [0.0001, 1]"},
+      {"imu_only_step_s: 1e300\n", "'imu_only_step_s' must be a number in [0.0001, 1]"},
+      {"max_measurement_latency_s: 1e9\n", "'max_measurement_latency_s' must be a number in [0, 10]"},
+      {"camera: {width: 100000}\n", "'camera.width' must be an integer in [1, 8192]"},
+      {"vision: {border_px: 1e9}\n", "'vision.border_px' must be a number in [0, 1000]"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string e = errorOf("bounds.yaml", text);
+    EXPECT_NE(e.find(expected), std::string::npos) << text << " -> " << e;
+  }
+  // a border that leaves no pixel of the configured image is refused when the estimator is built
+  EstimatorConfig c = OdometryConfig::preset("vio").estimator;
+  c.camera.width = 240;
+  c.camera.height = 180;
+  c.vision.border_px = 90;
+  try {
+    c.validate();
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("vision.border_px (90) must leave pixels inside the "
+                                         "240x180 image: < 90"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace rvio::estimator::radar

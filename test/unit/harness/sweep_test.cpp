@@ -143,6 +143,24 @@ TEST(Sweep, BadPathsAndValuesSayWhichKeyAndWhatIsAllowed) {
   }
 }
 
+// Once a stack overflow in std::regex (SIGSEGV): a key path or value of 100 000 characters.
+TEST(Sweep, HugeKeyPathsAndValuesAreRefusedWithTheirLimit) {
+  const std::string huge(100'000, 'a');
+  std::string e = sweepError(spec(huge, {"2"}));
+  EXPECT_NE(e.find("a key path or value has at most 256 characters"), std::string::npos) << e;
+  EXPECT_LT(e.size(), 300u) << "the text itself is not echoed";
+  e = sweepError(spec("trajectory.speed_mps", {huge}));
+  EXPECT_NE(e.find("at most 256 characters"), std::string::npos) << e;
+  try {
+    splitSweepValues("2," + huge);
+    ADD_FAILURE() << "accepted";
+  } catch (const SweepError& err) {
+    EXPECT_NE(std::string(err.what()).find("(100000 characters)' is longer than 256"),
+              std::string::npos) << err.what();
+  }
+  EXPECT_THROW(splitSweepValues(huge + ",,"), SweepError);
+}
+
 class PredefinedSweep : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PredefinedSweep, IsValid) {

@@ -35,6 +35,11 @@ TEST(RunCommand, BadInputIsAClearError) {
   EXPECT_NE(r.output.find("--png-compression: expects an integer in [0, 12], got '13'"),
             std::string::npos) << r.output;
 
+  r = radvio({"run", kShort, "--out", kTmp, "--progress", kTmp + "/no/such/folder/p"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("--progress " + kTmp + "/no/such/folder/p: cannot be written"),
+            std::string::npos) << r.output;
+
   std::stringstream text;
   text << std::ifstream(kShort).rdbuf();
   std::string yaml = text.str();

@@ -35,6 +35,15 @@ struct RunArgs {
 
 int runRun(const RunArgs& args) {
   const auto configs = configurationList(args.configs);
+  if (args.progress_file) {  // found now, not as a silent gap in a suite's display
+    std::ofstream probe(*args.progress_file + ".tmp");
+    if (!probe) {
+      throw std::runtime_error("--progress " + *args.progress_file + ": cannot be written (" +
+                               *args.progress_file + ".tmp cannot be created)");
+    }
+    probe.close();
+    std::remove((*args.progress_file + ".tmp").c_str());
+  }
   sim::Scenario scenario = sim::loadScenario(args.scenario_file);
   if (args.seed) scenario.seed = *args.seed;
   scenario.estimator = estimatorSettings(args.estimator, scenario.estimator);
