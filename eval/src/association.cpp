@@ -69,9 +69,31 @@ Association associate(const Trajectory& ground_truth,
   Association out;
   out.reference.reserve(estimate.size());
   out.estimate.reserve(estimate.size());
+  const TimeNs t0 = ground_truth.front().t_ns, t_end = ground_truth.back().t_ns;
   for (StampedPose p : estimate) {
     p.t_ns += options.estimate_offset_ns;
     TimeNs gap_ns = 0;
+    if (options.overlap_only) {
+      if (p.t_ns < t0) {
+        ++out.left_out.before;
+        out.left_out.before_s = std::max(out.left_out.before_s, nsToSeconds(t0 - p.t_ns));
+        continue;
+      }
+      if (p.t_ns > t_end) {
+        ++out.left_out.after;
+        out.left_out.after_s = std::max(out.left_out.after_s, nsToSeconds(p.t_ns - t_end));
+        continue;
+      }
+      try {
+        out.reference.push_back(interpolate(ground_truth, p.t_ns, options.max_gap_ns, gap_ns));
+      } catch (const std::invalid_argument&) {  // in a gap of the ground truth
+        ++out.left_out.in_gaps;
+        continue;
+      }
+      out.largest_gap_ns = std::max(out.largest_gap_ns, gap_ns);
+      out.estimate.push_back(p);
+      continue;
+    }
     out.reference.push_back(interpolate(ground_truth, p.t_ns, options.max_gap_ns, gap_ns));
     out.largest_gap_ns = std::max(out.largest_gap_ns, gap_ns);
     out.estimate.push_back(p);

@@ -308,6 +308,7 @@ RunMetrics writeRunFolder(const std::string& dir, const RunOutput& run, Evaluati
   metrics.real_time_factor = run.real_time_factor;
   metrics.drift_variant = run.drift_variant;
   options.path_length_m = metrics.length_m;
+  options.association.overlap_only = options.association.overlap_only || run.overlap_only;
   fs::create_directories(path(kGroundTruthAtStampsDir));
   for (const ConfigurationOutput& c : run.configurations) {
     writeTum(path(c.name + ".tum"), c.estimate);

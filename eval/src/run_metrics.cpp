@@ -1,6 +1,7 @@
 #include "rvio/eval/run_metrics.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -70,6 +71,12 @@ ConfigurationMetrics evaluateConfiguration(const std::string& name,
   // throws std::invalid_argument for a stamp that has no ground truth (association.h): a data or
   // harness error, not an estimator failure
   const Association a = associate(reference, estimate, options.association);
+  m.left_out = a.left_out;
+  if (a.estimate.empty()) {
+    fail(m, "no estimated pose within the ground truth (" + std::to_string(a.left_out.poses()) +
+                " left out: it covers none of the estimate's time)");
+    return m;
+  }
 
   const Trajectory aligned = alignOrigin(a.reference, a.estimate);
   m.ape = computeStats(apeTranslationErrors(a.reference, aligned));
@@ -103,6 +110,12 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json orNull(const std::optional<double>& x) { return x ? Json(*x) : Json(); }
+
+std::string jsonNumber(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
 
 Json statsJson(const std::optional<ErrorStats>& s) {
   if (!s) return Json();
@@ -149,10 +162,19 @@ class Reader {
   }
 
   /// A key every metrics.json has: absent is an error (a silently missing value would be scored
-  /// as "cannot be computed"); an explicit null is nullopt.
+  /// as "cannot be computed"); an explicit null is nullopt. Every such figure (an error, a length,
+  /// a duration, a time) is finite and >= 0.
   std::optional<double> requiredNumber(const std::string& key) const {
     if (!get(key)) error(key, "is required (null when it cannot be computed)");
-    return number(key);
+    return nonNegative(key);
+  }
+
+  std::optional<double> nonNegative(const std::string& key) const {
+    const std::optional<double> x = number(key);
+    if (x && !(std::isfinite(*x) && *x >= 0.0)) {
+      error(key, "must be a finite number >= 0 (or null), got " + jsonNumber(*x));
+    }
+    return x;
   }
 
   std::string string(const std::string& key, bool required) const {
@@ -171,7 +193,7 @@ class Reader {
     const Reader r = child(*v, key);
     ErrorStats s;
     const auto need = [&](const char* k) {
-      const auto x = r.number(k);
+      const auto x = r.nonNegative(k);
       if (!x) r.error(k, "is required");
       return *x;
     };
@@ -224,6 +246,34 @@ Json countsJson(const std::map<std::string, int64_t>& counts) {
   return j;
 }
 
+Json leftOutJson(const LeftOut& l) {
+  Json j = Json::object();
+  j["poses"] = l.poses();
+  j["before"] = l.before;
+  j["after"] = l.after;
+  j["in_gaps"] = l.in_gaps;
+  j["before_s"] = l.before_s;
+  j["after_s"] = l.after_s;
+  return j;
+}
+
+LeftOut leftOutFrom(const Reader& c) {
+  LeftOut l;
+  const Json* v = c.get("left_out");
+  if (!v || v->is_null()) return l;
+  const Reader r = c.child(*v, "left_out");
+  const auto whole = [&](const char* k) -> int64_t {
+    const std::optional<double> x = r.nonNegative(k);
+    return x ? r.count(k, *x) : 0;
+  };
+  l.before = whole("before");
+  l.after = whole("after");
+  l.in_gaps = whole("in_gaps");
+  l.before_s = r.nonNegative("before_s").value_or(0.0);
+  l.after_s = r.nonNegative("after_s").value_or(0.0);
+  return l;
+}
+
 }  // namespace
 
 Json toJson(const RunMetrics& metrics) {
@@ -249,6 +299,7 @@ Json toJson(const RunMetrics& metrics) {
     cj["rpe10"] = statsJson(c.rpe10);
     cj["rpe10_all_pairs"] = statsJson(c.rpe10_all_pairs);
     if (!c.rejected.empty()) cj["rejected"] = countsJson(c.rejected);
+    if (c.left_out.poses() > 0) cj["left_out"] = leftOutJson(c.left_out);
     configs[c.name] = std::move(cj);
   }
   j["configurations"] = std::move(configs);
@@ -290,6 +341,7 @@ RunMetrics runMetricsFromJson(const Json& json, const std::string& source) {
     cm.rpe10 = c.stats("rpe10");
     cm.rpe10_all_pairs = c.stats("rpe10_all_pairs");
     cm.rejected = c.counts("rejected");
+    cm.left_out = leftOutFrom(c);
     m.configurations.push_back(cm);
   }
   m.faults = r.counts("faults");
@@ -297,10 +349,17 @@ RunMetrics runMetricsFromJson(const Json& json, const std::string& source) {
 }
 
 void writeRunMetrics(const std::string& path, const RunMetrics& metrics) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot be written");
-  out << dumpJson(toJson(metrics)) << "\n";
-  if (!out.flush()) throw std::runtime_error(path + ": write failed");
+  // to a temporary name, then renamed: a reader never sees half a file
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error(path + ": cannot be written");
+    out << dumpJson(toJson(metrics)) << "\n";
+    if (!out.flush()) throw std::runtime_error(path + ": write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    throw std::runtime_error(path + ": cannot be written (rename)");
+  }
 }
 
 RunMetrics readRunMetrics(const std::string& path) {

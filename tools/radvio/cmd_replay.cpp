@@ -69,6 +69,7 @@ int runReplay(const ReplayArgs& args) {
     run.duration_s = dataset.info().duration_s;
     if (run.duration_s && wall_s > 0) run.real_time_factor = *run.duration_s / wall_s;
     run.drift_variant = dataset.info().drift_variant;
+    run.overlap_only = true;  // a recording's ground truth rarely covers all of it
     run.faults = faults.counts();
     if (recorded.any()) printFaultReport(faults.counts());
     if (dataset.calibration().radar) {

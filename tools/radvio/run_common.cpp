@@ -172,6 +172,12 @@ eval::RunMetrics finishRun(const std::string& run_dir, const eval::RunOutput& ru
       if (n > 0) rejected += " " + name + "=" + std::to_string(n);
     }
     if (!rejected.empty()) std::printf("          rejected:%s\n", rejected.c_str());
+    if (const eval::LeftOut& l = c.left_out; l.poses() > 0) {
+      std::printf("          scored where the ground truth is: left out %lld poses (%lld in the "
+                  "%.2f s before it starts, %lld in the %.2f s after it ends, %lld in its gaps)\n",
+                  static_cast<long long>(l.poses()), static_cast<long long>(l.before), l.before_s,
+                  static_cast<long long>(l.after), l.after_s, static_cast<long long>(l.in_gaps));
+    }
   }
   if (run.radar_extrinsic_truth) {
     for (const eval::ConfigurationOutput& c : pipeline.outputs()) {

@@ -2,6 +2,7 @@
 // (clear error naming file and line, non-zero exit, no crash).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -50,6 +51,38 @@ TEST(ReplayCommand, WritesTheRunFolderAndIsDeterministic) {
   ASSERT_TRUE(rio);
   EXPECT_TRUE(!rio->failed || !rio->failure_reason.empty());
   EXPECT_NEAR(*m.duration_s, 3.0, 1e-9);
+}
+
+// A real recording's ground truth starts later and ends earlier than its sensors: the overlap is
+// scored, the summary and metrics.json say what was left out, and every estimate is written.
+TEST(ReplayCommand, GroundTruthCoveringLessThanTheEstimatesScoresTheOverlap) {
+  const std::string root = kTmp + "/overlap";
+  const std::string data = root + "/resting";
+  fs::remove_all(root);
+  test_support::writeRestingDataset(data, 2.0);
+  const std::string gt = data + "/state_groundtruth_estimate0/data.csv";
+  std::istringstream rows(readFile(gt));
+  std::string line, kept;
+  for (int i = 0; std::getline(rows, line); ++i) {
+    if (i == 0 || (i > 100 && i < 301)) kept += line + "\n";  // t in (0.5, 1.5) s of 0..2 s
+  }
+  std::ofstream(gt) << kept;
+  const auto r = radvio({"replay", data, "--configs", "imu", "--no-figures", "--out", root + "/out"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("scored where the ground truth is: left out"), std::string::npos)
+      << r.output;
+  const eval::RunMetrics m = eval::readRunMetrics(root + "/out/resting/metrics.json");
+  const eval::LeftOut& l = m.find("imu")->left_out;
+  EXPECT_GT(l.before, 0);
+  EXPECT_GT(l.after, 0);
+  EXPECT_NEAR(l.before_s, 0.5, 0.01);
+  EXPECT_NEAR(l.after_s, 0.5, 0.01);
+  ASSERT_TRUE(m.find("imu")->ape_m);
+  const std::string tum = readFile(root + "/out/resting/imu.tum");
+  const std::string scored = readFile(root + "/out/resting/groundtruth_at_stamps/imu.tum");
+  EXPECT_EQ(std::count(tum.begin(), tum.end(), '\n') - std::count(scored.begin(), scored.end(), '\n'),
+            l.poses())
+      << "every estimate kept, only the overlap scored";
 }
 
 TEST(ReplayCommand, BadDatasetsAreClearErrors) {

@@ -25,6 +25,16 @@ namespace rvio::eval {
 struct AssociationOptions {
   TimeNs max_gap_ns = 20'000'000;  ///< longest ground-truth interval interpolated over
   TimeNs estimate_offset_ns = 0;   ///< added to the estimate's stamps (evo --t_offset)
+  /// Real recordings: an estimate stamp without ground truth (before it starts, after it ends, in
+  /// a gap) is left out and counted instead of rejected; only the overlap is scored.
+  bool overlap_only = false;
+};
+
+/// Estimate poses an overlap-only association left out, and the time they span.
+struct LeftOut {
+  int64_t before = 0, after = 0, in_gaps = 0;  ///< poses before t₀, after t_N, in gaps
+  double before_s = 0.0, after_s = 0.0;        ///< estimate time before t₀ and after t_N
+  int64_t poses() const { return before + after + in_gaps; }
 };
 
 /// reference[i] is the ground truth at estimate[i].t_ns; the estimate's stamps include the offset.
@@ -32,6 +42,7 @@ struct Association {
   Trajectory reference;
   Trajectory estimate;
   TimeNs largest_gap_ns = 0;  ///< longest ground-truth interval interpolated over (0: all exact)
+  LeftOut left_out;           ///< what overlap_only left out (all zero otherwise)
 };
 
 /// The ground-truth pose at t_ns (see the header comment). `ground_truth` must have strictly
@@ -39,7 +50,8 @@ struct Association {
 StampedPose groundTruthAt(const Trajectory& ground_truth, TimeNs t_ns, TimeNs max_gap_ns);
 
 /// The ground truth at every estimate stamp (the estimate's stamps need not increase); throws
-/// std::invalid_argument as groundTruthAt.
+/// std::invalid_argument as groundTruthAt, unless options.overlap_only (then such stamps are left
+/// out and counted in `left_out`).
 Association associate(const Trajectory& ground_truth,
                       const Trajectory& estimate,
                       const AssociationOptions& options = {});

@@ -55,6 +55,9 @@ struct RunOutput {
   std::optional<ExtrinsicRecord> radar_extrinsic_truth;
   std::vector<ConfigurationOutput> configurations;
   std::map<std::string, int64_t> faults;  ///< what a fault injector did (metrics.json "faults")
+  /// A recording's ground truth may start later or end earlier than the estimates: score the
+  /// overlap and count what was left out (AssociationOptions::overlap_only).
+  bool overlap_only = false;
 };
 
 /// Subfolder of a run folder holding the ground truth at each configuration's output stamps.

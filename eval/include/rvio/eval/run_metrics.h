@@ -53,6 +53,9 @@ struct ConfigurationMetrics {
       ms_per_image, ms_per_radar_scan;
   std::optional<ErrorStats> ape, rpe10, rpe10_all_pairs;
   std::map<std::string, int64_t> rejected;  ///< the estimator's rejection counters by name
+  /// Estimate poses without ground truth that an overlap-only score left out (metrics.json
+  /// "left_out", written when any was).
+  LeftOut left_out;
 };
 
 struct RunMetrics {
