@@ -1,6 +1,7 @@
 #include "rvio/estimator/update/iekf_update.h"
 
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <stdexcept>
 
 namespace rvio::estimator {
@@ -201,7 +202,8 @@ UpdateResult iekfUpdate(const FilterState& prior,
       s.noalias() += H.middleCols(span.first, span.width) * pht.middleRows(span.first, span.width);
     }
     s_llt.compute(s);
-    if (s_llt.info() != Eigen::Success) {
+    // a NaN passes Eigen's LLT and then any χ² gate (NaN > threshold is false): refused here
+    if (!s.allFinite() || s_llt.info() != Eigen::Success) {
       result.status = UpdateStatus::kNumericFailure;
       return result;
     }
@@ -212,6 +214,10 @@ UpdateResult iekfUpdate(const FilterState& prior,
     }
     s_inv_nu = s_llt.solve(nu);
     result.mahalanobis2 = nu.dot(s_inv_nu);
+    if (!std::isfinite(result.mahalanobis2)) {
+      result.status = UpdateStatus::kNumericFailure;
+      return result;
+    }
     e_next.noalias() = -pht * s_inv_nu;
     const double step = (e_next - e_i).norm();
     e_i.swap(e_next);
