@@ -155,7 +155,8 @@ OutputFolder OutputFolder::inside(const std::string& parent, const std::string& 
   const std::string problem = folderNameProblem(name);
   if (!problem.empty()) throw OutputFolderError("the " + what + " name " + problem);
   std::error_code ec;
-  const fs::path base = fs::weakly_canonical(fs::absolute(parent), ec);
+  fs::path base = fs::weakly_canonical(fs::absolute(parent), ec);
+  if (base.has_relative_path() && base.filename().empty()) base = base.parent_path();  // "runs/"
   const fs::path dir = fs::weakly_canonical(fs::absolute(fs::path(parent) / name), ec);
   if (ec || dir.parent_path() != base) {
     throw OutputFolderError((fs::path(parent) / name).string() + ": the " + what +

@@ -101,7 +101,8 @@ TEST(OdometryOverrides, ValuesThatSwitchAConfigurationOffAreRefusedWithTheirRang
   const std::pair<const char*, const char*> cases[] = {
       {"imu_only_step_s: 1e-12\n", "'imu_only_step_s' must be a number in [0.0001, 1]"},
       {"imu_only_step_s: 1e300\n", "'imu_only_step_s' must be a number in [0.0001, 1]"},
-      {"max_measurement_latency_s: 1e9\n", "'max_measurement_latency_s' must be a number in [0, 10]"},
+      {"max_measurement_latency_s: 1e9\n",
+       "'max_measurement_latency_s' must be a number in [0, 10]"},
       {"camera: {width: 100000}\n", "'camera.width' must be an integer in [1, 8192]"},
       {"vision: {border_px: 1e9}\n", "'vision.border_px' must be a number in [0, 1000]"},
   };

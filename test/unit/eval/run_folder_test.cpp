@@ -80,6 +80,13 @@ TEST(OutputFolder, NeverResolvesOutsideItsParent) {
   EXPECT_TRUE(fs::is_empty(kTmp + "/escape_target"));
 }
 
+TEST(OutputFolder, AParentGivenWithATrailingSlashOrDotsIsTheSameParent) {
+  const std::string out = freshDir("slash");
+  for (const std::string parent : {out + "/", out + "/./", out + "/../slash", out + "/new/"}) {
+    EXPECT_EQ(claimError(parent, "r" + std::to_string(parent.size())), "claimed") << parent;
+  }
+}
+
 TEST(OutputFolder, AnAbsentOrEmptyFolderIsClaimedAndMarkedWritingThenComplete) {
   const std::string out = freshDir("fresh");
   fs::create_directories(out + "/empty");

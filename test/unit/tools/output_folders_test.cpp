@@ -65,7 +65,8 @@ TEST(OutputFolders, AReplayIntoTheDatasetFolderItselfIsRefusedAndTheDatasetKept)
   rvio::sim::test_support::writeRestingDataset(data, 0.3);
   const std::string imu = readFile(data + "/imu0/data.csv");
   for (const char* force : {"--no-figures", "--force"}) {
-    const auto r = radvio({"replay", data, "--configs", "imu", "--no-figures", force, "--out", root});
+    const auto r =
+        radvio({"replay", data, "--configs", "imu", "--no-figures", force, "--out", root});
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find("already holds files no radvio run listed as its own"),
               std::string::npos) << r.output;

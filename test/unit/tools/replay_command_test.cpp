@@ -67,7 +67,8 @@ TEST(ReplayCommand, GroundTruthCoveringLessThanTheEstimatesScoresTheOverlap) {
     if (i == 0 || (i > 100 && i < 301)) kept += line + "\n";  // t in (0.5, 1.5) s of 0..2 s
   }
   std::ofstream(gt) << kept;
-  const auto r = radvio({"replay", data, "--configs", "imu", "--no-figures", "--out", root + "/out"});
+  const auto r =
+      radvio({"replay", data, "--configs", "imu", "--no-figures", "--out", root + "/out"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("scored where the ground truth is: left out"), std::string::npos)
       << r.output;
@@ -80,8 +81,8 @@ TEST(ReplayCommand, GroundTruthCoveringLessThanTheEstimatesScoresTheOverlap) {
   ASSERT_TRUE(m.find("imu")->ape_m);
   const std::string tum = readFile(root + "/out/resting/imu.tum");
   const std::string scored = readFile(root + "/out/resting/groundtruth_at_stamps/imu.tum");
-  EXPECT_EQ(std::count(tum.begin(), tum.end(), '\n') - std::count(scored.begin(), scored.end(), '\n'),
-            l.poses())
+  const auto lines = [](const std::string& text) { return std::count(text.begin(), text.end(), '\n'); };
+  EXPECT_EQ(lines(tum) - lines(scored), l.poses())
       << "every estimate kept, only the overlap scored";
 }
 
