@@ -34,6 +34,8 @@ constexpr CommandInfo kCommands[] = {
     {"suite", "fly many scenarios in parallel, then the results table", Program::kSimulator},
     {"sweep", "fly a scenario at every value of one parameter, then a table and a plot",
      Program::kSimulator},
+    {"campaign", "fly a campaign file (scenarios x values x seeds), resumable, then merge",
+     Program::kSimulator},
     {"record", "fly a scenario and write it as a dataset folder", Program::kSimulator},
     {"sim", "fly a scenario headless: ground truth, IMU and radar", Program::kSimulator},
     {"replay", "run the estimator on a dataset folder", Program::kRadvio},

@@ -1,6 +1,8 @@
 #include "rvio/sim/harness/run_jobs.h"
 
 #include <unistd.h>
+
+#include <csignal>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -45,16 +47,51 @@ void readProgress(RunJob& job) {
   }
 }
 
-std::string statusLine(const std::vector<RunJob>& jobs, double elapsed_s) {
-  size_t done = 0;
+// SIGINT / SIGTERM while jobs run: stop them, start no more.
+volatile std::sig_atomic_t g_stop = 0;
+void onStopSignal(int) { g_stop = 1; }
+
+// Installs the stop handler for the lifetime of a runJobs call, restoring the previous ones.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop = 0;
+    struct sigaction sa {};
+    sa.sa_handler = onStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+std::string statusLine(const std::vector<RunJob>& jobs, int already_done, double elapsed_s) {
+  size_t done = 0, failed = 0;
   double sim_left = 0, rate = 0;
+  // a job not started yet: as long as the mean of those whose length is known (else 60 s)
+  double known_s = 0;
+  int known = 0;
+  for (const RunJob& j : jobs) {
+    if (j.total_s > 0) {
+      known_s += j.total_s;
+      ++known;
+    }
+  }
+  const double typical_s = known > 0 ? known_s / known : 60.0;
   std::string running;
   for (const RunJob& j : jobs) {
     if (j.done) {
       ++done;
+      failed += j.exit_code != 0;
       continue;
     }
-    sim_left += j.total_s > 0 ? j.total_s - j.sim_s : 60.0;
+    sim_left += j.total_s > 0 ? j.total_s - j.sim_s : typical_s;
     if (!j.started) continue;
     char buf[128];
     const double rtf = j.wall_s > 0 ? j.sim_s / j.wall_s : 0;
@@ -64,8 +101,9 @@ std::string statusLine(const std::vector<RunJob>& jobs, double elapsed_s) {
                   j.total_s, rtf, eta);
     running += buf;
   }
-  char head[96];
-  std::snprintf(head, sizeof head, "[%zu/%zu done, %.0f s, ETA %s]", done, jobs.size(), elapsed_s,
+  char head[160];
+  std::snprintf(head, sizeof head, "[%zu/%zu runs done, %zu failed, %.0f s, ETA %s]",
+                done + already_done, jobs.size() + already_done, failed, elapsed_s,
                 rate > 0 ? (std::to_string(static_cast<int>(sim_left / rate)) + " s").c_str()
                          : "?");
   return head + running;
@@ -94,19 +132,28 @@ RunJob makeRunJob(const std::string& scenario_file, const std::string& log_dir) 
   return j;
 }
 
-double runJobs(std::vector<RunJob>& jobs, const std::string& exe,
-               const std::vector<std::string>& run_args, int jobs_at_once, std::FILE* out) {
+RunJobsResult runJobs(std::vector<RunJob>& jobs, const std::string& exe,
+                      const std::vector<std::string>& run_args, const RunJobsOptions& options) {
+  std::FILE* out = options.out;
   const bool tty = isatty(fileno(out));
+  const StopSignals stop_signals;
   const auto t0 = Clock::now();
   auto last_print = t0 - std::chrono::hours(1);
   std::vector<std::optional<process::Child>> children(jobs.size());
+  RunJobsResult result;
   while (true) {
     int running = 0;
     for (RunJob& j : jobs) running += j.started && !j.done;
-    for (size_t i = 0; i < jobs.size() && running < jobs_at_once; ++i) {
+    for (size_t i = 0; i < jobs.size() && running < options.jobs_at_once && !g_stop; ++i) {
       if (!jobs[i].started) {
         children[i] = start(jobs[i], exe, run_args);
         ++running;
+      }
+    }
+    if (g_stop && !result.interrupted) {  // stop every child; their ends are reaped below
+      result.interrupted = true;
+      for (size_t i = 0; i < jobs.size(); ++i) {
+        if (children[i] && !jobs[i].done) children[i]->kill(SIGTERM);
       }
     }
     for (size_t i = 0; i < jobs.size(); ++i) {
@@ -117,24 +164,32 @@ double runJobs(std::vector<RunJob>& jobs, const std::string& exe,
         j.done = true;
         j.exit_code = *code;
         readProgress(j);
+        if (options.on_finished) options.on_finished(j);  // may turn a success into a failure
+        result.failed += j.exit_code != 0;
         std::fprintf(out, "%s%s: %s (%.1f s simulated, %.2fx real time)\n", tty ? "\r\033[K" : "",
                      j.name.c_str(), j.exit_code == 0 ? "done" : "FAILED, see its log", j.sim_s,
                      j.wall_s > 0 ? j.sim_s / j.wall_s : 0.0);
       }
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (std::all_of(jobs.begin(), jobs.end(), [](const RunJob& j) { return j.done; })) break;
+    const bool all_ended = std::all_of(jobs.begin(), jobs.end(), [&](const RunJob& j) {
+      return j.done || (result.interrupted && !j.started);
+    });
+    if (all_ended) break;
     if (tty) {
-      std::fprintf(out, "\r\033[K%s", statusLine(jobs, elapsed).c_str());
+      std::fprintf(out, "\r\033[K%s", statusLine(jobs, options.already_done, elapsed).c_str());
       std::fflush(out);
     } else if (Clock::now() - last_print > std::chrono::seconds(10)) {
-      std::fprintf(out, "%s\n", statusLine(jobs, elapsed).c_str());
+      std::fprintf(out, "%s\n", statusLine(jobs, options.already_done, elapsed).c_str());
       std::fflush(out);
       last_print = Clock::now();
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::this_thread::sleep_for(std::chrono::milliseconds(g_stop ? 50 : 200));
   }
-  return std::chrono::duration<double>(Clock::now() - t0).count();
+  if (tty) std::fprintf(out, "\r\033[K");
+  std::fflush(out);
+  result.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return result;
 }
 
 }  // namespace rvio::sim

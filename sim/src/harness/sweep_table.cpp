@@ -96,6 +96,49 @@ std::vector<SweepPoint> collectSweepPoints(const std::vector<SweepVariant>& vari
   return points;
 }
 
+std::vector<SweepPoint> meanOverSeeds(const std::vector<std::vector<SweepPoint>>& per_seed) {
+  if (per_seed.size() == 1) return per_seed.front();
+  std::vector<SweepPoint> out;
+  if (per_seed.empty()) return out;
+  for (size_t i = 0; i < per_seed.front().size(); ++i) {
+    SweepPoint p = per_seed.front()[i];
+    p.reason.clear();
+    const auto mean = [&](std::optional<double> SweepPoint::*field) -> std::optional<double> {
+      double sum = 0;
+      int n = 0;
+      for (const auto& seed : per_seed) {
+        const SweepPoint& q = seed[i];
+        if (q.status == "ok" && q.*field && std::isfinite(*(q.*field))) {
+          sum += *(q.*field);
+          ++n;
+        }
+      }
+      return n > 0 ? std::optional<double>(sum / n) : std::nullopt;
+    };
+    int ok = 0, failed = 0;
+    std::string reasons;
+    for (const auto& seed : per_seed) {
+      const SweepPoint& q = seed[i];
+      ok += q.status == "ok";
+      if (q.status == "ok") continue;
+      ++failed;
+      const std::string why = q.status + (q.reason.empty() ? "" : " (" + q.reason + ")");
+      if (reasons.find(why) == std::string::npos) reasons += (reasons.empty() ? "" : "; ") + why;
+    }
+    p.status = ok > 0 ? "ok" : per_seed.front()[i].status;
+    for (auto field : {&SweepPoint::ape_m, &SweepPoint::rpe10_m, &SweepPoint::drift_cm_per_m,
+                       &SweepPoint::radar_points_per_scan, &SweepPoint::radar_inliers_per_scan}) {
+      p.*field = ok > 0 ? mean(field) : per_seed.front()[i].*field;
+    }
+    if (failed > 0) {
+      p.reason = std::to_string(failed) + "/" + std::to_string(per_seed.size()) +
+                 " seeds failed: " + reasons;
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
 SweepTable writeSweepTable(const SweepSpec& spec, const std::vector<SweepPoint>& points,
                            const std::vector<std::string>& configurations,
                            const std::string& out_dir) {
@@ -139,7 +182,7 @@ SweepTable writeSweepTable(const SweepSpec& spec, const std::vector<SweepPoint>&
   table("**Doppler inliers per scan** (mean)", &SweepPoint::radar_inliers_per_scan, "%.1f", false);
   bool any_failed = false;
   for (const SweepPoint& p : points) {
-    if (p.status == "ok") continue;
+    if (p.status == "ok" && p.reason.empty()) continue;  // ok, or ok on some seeds only
     if (!any_failed) md << "\nFailures:\n\n";
     any_failed = true;
     md << "- " << spec.parameter << " = " << p.value << ", " << p.configuration << ": " << p.status

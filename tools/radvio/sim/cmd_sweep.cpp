@@ -1,18 +1,20 @@
 // radvio sweep BASE.yaml --param PATH --values LIST: one scenario flown at every value of one
-// parameter (rvio/sim/sweep.h), each variant in its own `radvio run` process (rvio/sim/run_jobs.h),
-// then DIR/sweep.md, sweep.csv and sweep.png (tools/plot_sweep.py).
+// parameter (rvio/sim/harness/sweep.h), a campaign (rvio/sim/harness/campaign.h): each variant
+// (x seed with --seeds) in its own `radvio run` process, resumable, then DIR/sweep.md, sweep.csv
+// and sweep.png (tools/plot_sweep.py).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 
+#include "campaign_options.h"
 #include "command.h"
 #include "option_checks.h"
 #include "run_common.h"
 #include "rvio/eval/plots.h"
 #include "rvio/process/process.h"
-#include "rvio/sim/harness/run_jobs.h"
+#include "rvio/sim/harness/campaign.h"
 #include "rvio/sim/harness/sweep.h"
 
 namespace rvio::tools {
@@ -43,8 +45,8 @@ struct SweepArgs {
   std::optional<double> duration_s;
   int jobs = 2;
   std::string configs = "rio,vio,radvio,rrxio";
-  std::optional<uint64_t> seed;
-  bool figures = false;
+  std::optional<uint64_t> seed, seeds, seed_base;
+  bool figures = false, force = false;
 };
 
 std::vector<std::string> presetNames() {
@@ -85,44 +87,50 @@ int runSweep(const SweepArgs& args) {
     throw UsageError(e.what());
   }
   const std::string out = args.out.value_or("runs/sweeps/" + sim::sweepName(spec));
-  const fs::path scenarios = fs::path(out) / "scenarios", runs = fs::path(out) / "runs";
-  fs::create_directories(scenarios);
-  std::vector<sim::RunJob> jobs;
-  for (const sim::SweepVariant& v : variants) {
-    const std::string file = (scenarios / (v.name + ".yaml")).string();
-    std::ofstream f(file);
-    f << v.yaml;
-    if (!f.flush()) throw std::runtime_error(file + ": cannot be written");
-    jobs.push_back(sim::makeRunJob(file, (fs::path(out) / "logs").string()));
-  }
-  std::vector<std::string> run_args = {"--out", runs.string(), "--configs", args.configs};
-  if (args.seed) run_args.insert(run_args.end(), {"--seed", std::to_string(*args.seed)});
-  if (!args.figures) run_args.push_back("--no-figures");
-  std::printf("sweep %s: %s = %zu values, %zu configurations, %d at a time -> %s\n",
-              sim::sweepName(spec).c_str(), spec.parameter.c_str(), variants.size(),
+  sim::CampaignSpec campaign;
+  campaign.name = sim::sweepName(spec);
+  campaign.scenario_files = {spec.base_file};
+  campaign.configurations = configs;
+  campaign.seed = args.seed;
+  campaign.sweep = sim::CampaignSweep{spec.parameter, spec.values, spec.fixed, campaign.name};
+  campaign.duration_s = spec.duration_s;
+  campaign.out = out;
+  applySeedOptions(campaign, args.seeds, args.seed_base);
+  const sim::CampaignPlan plan = sim::planCampaign(campaign);
+  sim::CampaignRunOptions options;
+  options.run_args = {"--configs", args.configs};
+  if (!args.figures) options.run_args.push_back("--no-figures");
+  options.jobs_at_once = args.jobs;
+  options.force = args.force;
+  std::printf("sweep %s: %s = %zu values%s, %zu configurations, %d at a time -> %s\n",
+              campaign.name.c_str(), spec.parameter.c_str(), variants.size(),
+              campaign.seeds ? (" x " + std::to_string(*campaign.seeds) + " seeds").c_str() : "",
               configs.size(), args.jobs, out.c_str());
   std::fflush(stdout);
-  const double wall = sim::runJobs(jobs, process::selfExecutable("radvio"), run_args, args.jobs);
+  const sim::CampaignOutcome outcome =
+      sim::flyCampaign(plan, process::selfExecutable("radvio"), options);
+  if (outcome.interrupted) return 130;
 
-  const auto points = sim::collectSweepPoints(variants, runs.string(), configs);
+  // each seed's points, then their means per value (one seed: the points themselves)
+  const std::string runs = (fs::path(out) / "runs").string();
+  std::vector<std::vector<sim::SweepPoint>> per_seed;
+  for (uint64_t i = 0; i < campaign.seeds.value_or(1); ++i) {
+    std::vector<sim::SweepVariant> seeded = variants;
+    if (campaign.seeds) {
+      for (sim::SweepVariant& v : seeded) v.name += "_s" + std::to_string(campaign.seed_base + i);
+    }
+    per_seed.push_back(sim::collectSweepPoints(seeded, runs, configs));
+  }
+  const auto points = sim::meanOverSeeds(per_seed);
   const sim::SweepTable table = sim::writeSweepTable(spec, points, configs, out);
   const rvio::process::ProcessResult plot = rvio::process::runProcess(
       {eval::systemPython(), std::string(RVIO_SOURCE_DIR) + "/tools/plot_sweep.py", out,
        spec.parameter});
   if (plot.exit_code != 0) std::cerr << "sweep.png: " << plot.output;
   std::printf("\n%s\n", table.markdown.c_str());
-  int without = 0;
-  for (const sim::RunJob& j : jobs) {
-    if (j.exit_code != 0) {
-      ++without;
-      std::printf("%s: radvio run exit %d, log %s\n", j.name.c_str(), j.exit_code,
-                  j.log_file.c_str());
-    }
-  }
-  std::printf("sweep: %zu runs in %.1f s wall, %d without results; %s/sweep.md, sweep.csv, "
-              "sweep.png\n",
-              jobs.size(), wall, without, out.c_str());
-  return without ? 1 : 0;
+  std::printf("sweep: %zu runs, %d without results; %s/sweep.md, sweep.csv, sweep.png\n",
+              plan.runs.size(), outcome.failed, out.c_str());
+  return outcome.failed ? 1 : 0;
 }
 
 CommandRun defineSweep(CLI::App& cmd) {
@@ -163,7 +171,10 @@ CommandRun defineSweep(CLI::App& cmd) {
       ->check(integerIn(1, 64))
       ->capture_default_str();
   addConfigurationsOption(cmd, args->configs, "passed to radvio run");
-  addSeedOption(cmd, args->seed, "passed to radvio run");
+  addSeedOption(cmd, args->seed, "sensor-noise seed, replacing the scenario's");
+  addMonteCarloOptions(cmd, args->seeds, args->seed_base,
+                       "the table shows the means over the seeds");
+  cmd.add_flag("--force", args->force, "re-fly variants whose run folder is complete");
   cmd.add_flag("--figures", args->figures, "also draw each run's own figures (off: only sweep.png)");
   return [args] { return runSweep(*args); };
 }

@@ -80,6 +80,11 @@ std::vector<SweepPoint> collectSweepPoints(const std::vector<SweepVariant>& vari
                                            const std::string& runs_dir,
                                            const std::vector<std::string>& configurations);
 
+/// The points of several seeds (each collectSweepPoints' result for the same variants) as one
+/// point per value and configuration: status ok if any seed is ok, each metric the mean over the
+/// ok seeds, the reason "k/N seeds failed: ..." when some failed. One seed: its points unchanged.
+std::vector<SweepPoint> meanOverSeeds(const std::vector<std::vector<SweepPoint>>& per_seed);
+
 struct SweepTable {
   std::string markdown, csv;
 };

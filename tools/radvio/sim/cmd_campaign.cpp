@@ -1,0 +1,120 @@
+// radvio campaign FILE.yaml: a campaign file (rvio/sim/harness/campaign.h, docs/campaigns.md)
+// flown run by run, each run by its own `radvio run` process, resumable, then merged.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "campaign_options.h"
+#include "command.h"
+#include "option_checks.h"
+#include "run_common.h"
+#include "rvio/process/process.h"
+#include "rvio/sim/harness/campaign.h"
+
+namespace rvio::tools {
+
+void addMonteCarloOptions(CLI::App& cmd, std::optional<uint64_t>& seeds,
+                          std::optional<uint64_t>& seed_base, const std::string& what) {
+  cmd.add_option("--seeds", seeds,
+                 "Monte Carlo: fly every run with N seeds (S, S+1, ...): sensor noise,\n"
+                 "turn-on biases and the estimators' prior errors drawn per seed;\n" + what)
+      ->type_name("N")
+      ->check(integerIn(1, 100000));
+  cmd.add_option("--seed-base", seed_base, "the first seed of --seeds (default 1)")
+      ->type_name("S");
+}
+
+void applySeedOptions(sim::CampaignSpec& spec, const std::optional<uint64_t>& seeds,
+                      const std::optional<uint64_t>& seed_base) {
+  if (seeds) spec.seeds = *seeds;
+  if (seed_base) spec.seed_base = *seed_base;
+  if (seed_base && !spec.seeds) throw UsageError("--seed-base S needs --seeds N");
+  if (spec.seeds && spec.seed) throw UsageError("--seed and --seeds do not go together "
+                                                "(--seed-base S sets the first seed)");
+  if (!spec.seeds) return;
+  const std::string problem = sim::checkSeedRange(*spec.seeds, spec.seed_base);
+  if (!problem.empty()) throw UsageError("--seeds/--seed-base: " + problem);
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CampaignArgs {
+  std::string file;
+  std::optional<std::string> out;
+  std::optional<int> only;
+  std::optional<uint64_t> seeds, seed_base;
+  int jobs = 2;
+  bool force = false, check = false, figures = false;
+};
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ",") + n;
+  return out;
+}
+
+int runCampaignCommand(const CampaignArgs& args) {
+  sim::CampaignSpec spec = sim::loadCampaignSpec(args.file);
+  if (args.out) spec.out = *args.out;
+  applySeedOptions(spec, args.seeds, args.seed_base);
+  const sim::CampaignPlan plan = sim::planCampaign(spec);
+  if (args.only && *args.only >= static_cast<int>(plan.runs.size())) {
+    throw UsageError("--only " + std::to_string(*args.only) + ": the campaign has " +
+                     std::to_string(plan.runs.size()) + " runs, numbered 0 to " +
+                     std::to_string(plan.runs.size() - 1) + " (its runs.csv)");
+  }
+  sim::CampaignRunOptions options;
+  options.run_args = {"--configs", joined(spec.configurations)};
+  if (!args.figures) options.run_args.push_back("--no-figures");
+  options.jobs_at_once = args.jobs;
+  options.force = args.force;
+  options.only = args.only;
+  std::printf("campaign %s: %zu runs (%zu scenarios%s%s), %zu configurations -> %s\n",
+              spec.name.c_str(), plan.runs.size(), spec.scenario_files.size(),
+              spec.sweep ? (" x " + std::to_string(spec.sweep->values.size()) + " values").c_str()
+                         : "",
+              spec.seeds ? (" x " + std::to_string(*spec.seeds) + " seeds").c_str() : "",
+              spec.configurations.size(), plan.out_dir.c_str());
+  std::fflush(stdout);
+  const sim::CampaignOutcome outcome =
+      sim::flyCampaign(plan, process::selfExecutable("radvio"), options);
+  if (outcome.interrupted) return 130;
+  return outcome.failed ? 1 : 0;
+}
+
+CommandRun defineCampaign(CLI::App& cmd) {
+  auto args = std::make_shared<CampaignArgs>();
+  cmd.footer(
+      "Fly a campaign: scenarios x sweep values x seeds, each run by its own radvio run\n"
+      "process (--jobs at a time, logs in DIR/logs/), then merge them. Writes DIR/runs.csv\n"
+      "(index,scenario,variant,seed,run_dir,scenario_file: the run list any executor can\n"
+      "use with --only K), DIR/scenarios/ (each run's scenario), DIR/runs/<run>/ (each run\n"
+      "folder with its config.yaml: the effective scenario and every Monte Carlo draw).\n"
+      "A run whose folder is complete is not flown again (--force re-flies it); a crashed\n"
+      "or killed run is. The file format and the Monte Carlo draws: docs/campaigns.md.");
+  cmd.add_option("FILE.yaml", args->file, "the campaign file")->required()->type_name("");
+  cmd.add_option("--out", args->out, "the campaign folder (default: the file's out:, else\n"
+                                     "runs/campaigns/<name>)")
+      ->type_name("DIR");
+  cmd.add_option("--only", args->only, "fly run K alone (0-based, runs.csv's index), no merge")
+      ->type_name("K")
+      ->check(integerIn(0, 100'000'000));
+  cmd.add_flag("--force", args->force, "re-fly runs that are complete");
+  addMonteCarloOptions(cmd, args->seeds, args->seed_base, "replaces the file's seeds:");
+  cmd.add_option("--jobs", args->jobs, "runs flown at a time")
+      ->type_name("N")
+      ->check(integerIn(1, 64))
+      ->capture_default_str();
+  cmd.add_flag("--figures", args->figures, "also draw each run's own figures");
+  cmd.add_flag("--check", args->check,
+               "exit 3 if a scenario's expected outcome over the seeds is not met");
+  return [args] { return runCampaignCommand(*args); };
+}
+
+const CommandRegistration reg{"campaign", &defineCampaign};
+
+}  // namespace
+}  // namespace rvio::tools
