@@ -267,6 +267,14 @@ void writeCampaignPlan(const CampaignPlan& plan, std::optional<int> only) {
   writeAtomically((fs::path(plan.out_dir) / "runs.csv").string(), csv.str());
 }
 
+std::vector<eval::CampaignRun> campaignRuns(const CampaignPlan& plan) {
+  std::vector<eval::CampaignRun> out;
+  for (const CampaignRunSpec& r : plan.runs) {
+    out.push_back(eval::CampaignRun{r.index, r.scenario, r.variant, r.seed, r.run_dir});
+  }
+  return out;
+}
+
 std::vector<CampaignRunSpec> parseRunsCsv(const std::string& text, const std::string& label) {
   std::istringstream in(text);
   std::string line;

@@ -3,6 +3,7 @@
 // missing runs when run again.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -82,6 +83,12 @@ TEST(CampaignCommand, OnlyFliesOneRunAndTheRestFliesTheOther) {
       << r.output;
   EXPECT_TRUE(fs::exists(s5 + "/complete"));
   EXPECT_EQ(modified(s6 + "/metrics.json"), before);  // not flown again
+  // merged: one row per run x configuration
+  const std::string csv = readFile(out + "/campaign.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 2) << csv;
+  EXPECT_NE(csv.find(",field1_short,,6,radvio,"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(out + "/campaign.md"));
+  EXPECT_TRUE(fs::exists(out + "/campaign.json"));
   // the two seeds flew different noise: different estimates
   EXPECT_NE(readFile(s5 + "/rio.tum"), readFile(s6 + "/rio.tum"));
 }
@@ -123,6 +130,10 @@ TEST(CampaignCommand, KilledHalfWayFliesOnlyTheMissingRuns) {
     EXPECT_EQ(modified(complete[i] + "/metrics.json"), times[i]) << complete[i];
   }
   for (const std::string& run : runs) EXPECT_TRUE(fs::exists(run + "/complete")) << run;
+  // the merge of the three seeds: every statistic recomputed from campaign.csv agrees
+  const auto check = rvio::process::runProcess(
+      {"python3", std::string(RVIO_SOURCE_DIR) + "/tools/check_campaign_stats.py", out});
+  EXPECT_EQ(check.exit_code, 0) << check.output;
 }
 
 }  // namespace

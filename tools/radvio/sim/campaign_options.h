@@ -20,4 +20,9 @@ void addMonteCarloOptions(CLI::App& cmd, std::optional<uint64_t>& seeds,
 void applySeedOptions(sim::CampaignSpec& spec, const std::optional<uint64_t>& seeds,
                       const std::optional<uint64_t>& seed_base);
 
+/// Merges the runs of `plan` (eval::mergeCampaign, radvio the reference when flown), writes
+/// campaign.md, campaign.csv, campaign.json and figures/ into the plan's folder and prints the
+/// table. Returns the results (for --check).
+eval::CampaignResults mergeCampaignRuns(const sim::CampaignPlan& plan);
+
 }  // namespace rvio::tools

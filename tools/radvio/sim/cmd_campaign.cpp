@@ -1,5 +1,6 @@
 // radvio campaign FILE.yaml: a campaign file (rvio/sim/harness/campaign.h, docs/campaigns.md)
 // flown run by run, each run by its own `radvio run` process, resumable, then merged.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "command.h"
 #include "option_checks.h"
 #include "run_common.h"
+#include "rvio/eval/plots.h"
 #include "rvio/process/process.h"
 #include "rvio/sim/harness/campaign.h"
 
@@ -35,6 +37,22 @@ void applySeedOptions(sim::CampaignSpec& spec, const std::optional<uint64_t>& se
   if (!spec.seeds) return;
   const std::string problem = sim::checkSeedRange(*spec.seeds, spec.seed_base);
   if (!problem.empty()) throw UsageError("--seeds/--seed-base: " + problem);
+}
+
+eval::CampaignResults mergeCampaignRuns(const sim::CampaignPlan& plan) {
+  const auto& configs = plan.spec.configurations;
+  const std::string reference =
+      std::find(configs.begin(), configs.end(), "radvio") != configs.end() ? "radvio"
+                                                                           : configs.front();
+  const eval::CampaignResults results = eval::mergeCampaign(sim::campaignRuns(plan), reference);
+  eval::writeCampaignResults(results, plan.out_dir);
+  const process::ProcessResult plot = eval::runPlotScript(
+      std::string(RVIO_SOURCE_DIR) + "/tools/plot_campaign.py", plan.out_dir);
+  if (plot.exit_code != 0) std::cerr << "campaign figures: " << plot.output;
+  std::printf("\n%s\n", eval::formatCampaignResults(results).markdown.c_str());
+  std::printf("campaign results: %s/campaign.md, campaign.csv, campaign.json, figures/\n",
+              plan.out_dir.c_str());
+  return results;
 }
 
 namespace {
@@ -82,6 +100,8 @@ int runCampaignCommand(const CampaignArgs& args) {
   const sim::CampaignOutcome outcome =
       sim::flyCampaign(plan, process::selfExecutable("radvio"), options);
   if (outcome.interrupted) return 130;
+  if (args.only) return outcome.failed ? 1 : 0;  // one run of many: the merge comes at the end
+  mergeCampaignRuns(plan);
   return outcome.failed ? 1 : 0;
 }
 

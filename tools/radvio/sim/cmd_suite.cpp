@@ -98,6 +98,7 @@ int runSuite(const SuiteArgs& args) {
       std::printf("%s: %s\n", r.name.c_str(), e.what());
     }
   }
+  if (spec.seeds) mergeCampaignRuns(plan);  // the statistics over the seeds
   std::printf("suite: %zu runs; %d without results, %d expectations not met; table in "
               "%s/results.md and results.csv\n",
               plan.runs.size(), outcome.failed, violations, out.c_str());

@@ -128,6 +128,7 @@ int runSweep(const SweepArgs& args) {
        spec.parameter});
   if (plot.exit_code != 0) std::cerr << "sweep.png: " << plot.output;
   std::printf("\n%s\n", table.markdown.c_str());
+  if (campaign.seeds) mergeCampaignRuns(plan);  // the statistics over the seeds
   std::printf("sweep: %zu runs, %d without results; %s/sweep.md, sweep.csv, sweep.png\n",
               plan.runs.size(), outcome.failed, out.c_str());
   return outcome.failed ? 1 : 0;

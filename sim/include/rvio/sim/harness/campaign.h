@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "rvio/eval/campaign_results.h"
 #include "rvio/sim/harness/sweep.h"
 
 namespace rvio::sim {
@@ -107,6 +108,9 @@ CampaignPlan planCampaign(const CampaignSpec& spec);
 /// Writes out_dir/runs.csv (index,scenario,variant,seed,run_dir,scenario_file) and the scenario
 /// file of every run (`only`: of that run alone), each to a temporary name, then renamed.
 void writeCampaignPlan(const CampaignPlan& plan, std::optional<int> only = std::nullopt);
+
+/// The runs of `plan` as the campaign statistics read them (rvio/eval/campaign_results.h).
+std::vector<eval::CampaignRun> campaignRuns(const CampaignPlan& plan);
 
 /// The run list of runs.csv text (for tests and other executors). Throws std::runtime_error
 /// naming the line of a malformed row.
