@@ -90,11 +90,12 @@ std::vector<BaseRun> baseRuns(const CampaignSpec& spec, const std::string& file)
   return out;
 }
 
-// The draws of seed `seed` written into `root` (scenario YAML); returns the config.yaml document
-// listing them.
+// The draws of seed `seed` written into `root` (scenario YAML) and into `drawn` (the same
+// scenario, parsed); returns the config.yaml document listing them.
 std::string applyDraws(const CampaignSpec& spec, const Scenario& base, uint64_t seed,
-                       YAML::Node root) {
+                       YAML::Node root, Scenario& drawn) {
   root["seed"] = seed;
+  drawn.seed = seed;
   if (spec.scene_seeds && root["scene"].IsMap() && root["scene"]["type"]) {
     root["scene"]["seed"] = seed;  // a generated scene; a scene file has no seed
   }
@@ -104,6 +105,7 @@ std::string applyDraws(const CampaignSpec& spec, const Scenario& base, uint64_t 
   Eigen::Vector3d prior = hand + spec.priors.radar_mount_sigma_deg * noise;
   for (int i = 0; i < 3; ++i) prior[i] = std::stod(fixed6(prior[i]));
   section(root, "estimator")["radar_rotation_prior_error_deg"] = flowVector(prior);
+  drawn.estimator.radar_rotation_prior_error_deg = prior;
   sensors::ImuParams imu = base.sensors.imu;
   YAML::Node imu_node = section(section(root, "sensors"), "imu");
   if (spec.priors.accelerometer_bias_sigma) {
@@ -114,6 +116,7 @@ std::string applyDraws(const CampaignSpec& spec, const Scenario& base, uint64_t 
     imu.gyroscope_turn_on_bias = *spec.priors.gyroscope_bias_sigma;
     imu_node["gyroscope_turn_on_bias"] = imu.gyroscope_turn_on_bias;
   }
+  drawn.sensors.imu = imu;
   // the IMU model draws its turn-on biases from the seed: the same draw, to write it down
   const sensors::ImuNoiseModel model(imu, seed);
   std::ostringstream d;
@@ -136,11 +139,13 @@ std::string applyDraws(const CampaignSpec& spec, const Scenario& base, uint64_t 
   return d.str();
 }
 
+// Run `index`: `b` (parsed: `base`) with the seed's draws. The scenario loader validates the text
+// of every run, except that a Monte Carlo run with a fixed scene (the scene generator is the slow
+// part of loading) is checked key by key: what the draws change.
 CampaignRunSpec makeRun(const CampaignSpec& spec, const std::string& out_dir, const BaseRun& b,
-                        std::optional<uint64_t> mc_seed, int index) {
+                        const Scenario& base, std::optional<uint64_t> mc_seed, int index) {
   const std::string label = b.source_file + " (run " + std::to_string(index) + " of campaign " +
                             spec.name + ")";
-  const Scenario base = parseScenario(b.yaml, label, b.base_dir);
   CampaignRunSpec run;
   run.index = index;
   run.scenario = b.scenario;
@@ -150,6 +155,8 @@ CampaignRunSpec makeRun(const CampaignSpec& spec, const std::string& out_dir, co
   run.name = mc_seed ? b.name + "_s" + std::to_string(*mc_seed) : b.name;
   const bool edit = mc_seed || spec.seed || (spec.duration_s && !spec.sweep);
   std::string draws;
+  Scenario effective = base;
+  effective.name = run.name;
   run.scenario_file = (fs::path(out_dir) / "scenarios" / (run.name + ".yaml")).string();
   if (!edit && !b.derived) {  // the scenario file itself, as `radvio run` would fly it
     run.scenario_file = b.source_file;
@@ -166,7 +173,7 @@ CampaignRunSpec makeRun(const CampaignSpec& spec, const std::string& out_dir, co
         fs::path(scene["file"].Scalar()).is_relative()) {  // the run's file lives elsewhere
       scene["file"] = (fs::path(b.base_dir) / scene["file"].Scalar()).lexically_normal().string();
     }
-    if (mc_seed) draws = applyDraws(spec, base, *mc_seed, root);
+    if (mc_seed) draws = applyDraws(spec, base, *mc_seed, root, effective);
     YAML::Emitter e;
     e.SetDoublePrecision(15);
     e << root;
@@ -175,7 +182,17 @@ CampaignRunSpec makeRun(const CampaignSpec& spec, const std::string& out_dir, co
                         (mc_seed ? ", seed " + std::to_string(*mc_seed) : "") + "\n" + e.c_str() +
                         "\n";
   }
-  const Scenario effective = parseScenario(run.scenario_yaml, label, b.base_dir);
+  if (edit && (!mc_seed || spec.scene_seeds)) {
+    effective = parseScenario(run.scenario_yaml, label, b.base_dir);
+  } else if (mc_seed) {
+    if (spec.duration_s && !spec.sweep) effective.duration_s = *spec.duration_s;
+    const std::string problem =
+        checkRotationPriorError(effective.estimator.radar_rotation_prior_error_deg);
+    if (!problem.empty()) {
+      refuse(spec, "priors.radar_mount_sigma_deg",
+             label + ": the drawn estimator.radar_rotation_prior_error_deg must be " + problem);
+    }
+  }
   run.config_yaml = "# The effective scenario of this run (radvio campaign); it loads as a "
                     "scenario file.\n" +
                     scenarioToYaml(effective) + (draws.empty() ? "" : "---\n" + draws);
@@ -237,12 +254,13 @@ CampaignPlan planCampaign(const CampaignSpec& spec) {
   std::set<std::string> names;
   for (const std::string& file : spec.scenario_files) {
     for (const BaseRun& b : baseRuns(spec, file)) {
+      const Scenario base = parseScenario(b.yaml, b.source_file, b.base_dir);
       const uint64_t n = spec.seeds.value_or(1);
       for (uint64_t i = 0; i < n; ++i) {
         std::optional<uint64_t> seed;
         if (spec.seeds) seed = spec.seed_base + i;
         CampaignRunSpec run =
-            makeRun(spec, plan.out_dir, b, seed, static_cast<int>(plan.runs.size()));
+            makeRun(spec, plan.out_dir, b, base, seed, static_cast<int>(plan.runs.size()));
         if (!names.insert(run.name).second) {
           refuse(spec, "scenarios", file + " gives the run name '" + run.name +
                                         "' a run before it has (two scenarios of one name)");

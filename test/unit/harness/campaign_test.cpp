@@ -129,6 +129,19 @@ TEST(CampaignFile, ReadsEveryKey) {
   EXPECT_EQ(s.priors.gyroscope_bias_sigma, 0.001);
 }
 
+// The campaign files of the repository (campaigns/*.yaml) load and plan.
+class RepositoryCampaign : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RepositoryCampaign, LoadsAndPlans) {
+  const CampaignSpec spec =
+      loadCampaignSpec(std::string(RVIO_SOURCE_DIR) + "/campaigns/" + GetParam() + ".yaml");
+  const CampaignPlan plan = planCampaign(spec);
+  EXPECT_EQ(plan.runs.size(), spec.scenario_files.size() * spec.seeds.value_or(1));
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, RepositoryCampaign, ::testing::Values("short_mc", "paper_mc"),
+                         [](const auto& info) { return info.param; });
+
 TEST(CampaignFile, SeedRangeCheck) {
   EXPECT_EQ(checkSeedRange(1, UINT64_MAX), "");
   EXPECT_NE(checkSeedRange(2, UINT64_MAX), "");
@@ -219,6 +232,8 @@ TEST(CampaignPlan, DrawsAreTheSeedsOwnAndWrittenDown) {
     const std::string doc1 = r.config_yaml.substr(0, r.config_yaml.find("\n---\n") + 1);
     EXPECT_EQ(parseScenario(doc1, "config.yaml", kScenarios).estimator.radar_rotation_prior_error_deg,
               s.estimator.radar_rotation_prior_error_deg);
+    // ... the very text the loader gives for the run's scenario file
+    EXPECT_NE(doc1.find(scenarioToYaml(s)), std::string::npos) << doc1;
     std::vector<YAML::Node> docs = YAML::LoadAll(r.config_yaml);
     ASSERT_EQ(docs.size(), 2u) << r.config_yaml;
     const YAML::Node d = docs[1]["campaign_draws"];
@@ -404,7 +419,7 @@ TEST(CampaignLock, AStaleLockFileDoesNotBlock) {
   rvio::process::Child holder = rvio::process::spawn(
       {"sh", "-c", "exec 9>>\"$0\"; flock 9; exec sleep 30", dir + "/campaign.lock"});
   bool blocked = false;
-  for (int i = 0; i < 100 && !blocked; ++i) {  // until flock has taken it
+  for (int i = 0; i < 1000 && !blocked; ++i) {  // until flock has taken it (20 s)
     try {
       const CampaignLock probe(dir);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
