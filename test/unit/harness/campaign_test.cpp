@@ -284,8 +284,8 @@ TEST(CampaignPlan, RunsCsvRoundTrip) {
 
 // `fake run FILE --progress P --out DIR ...`: writes DIR/<file stem>/metrics.json and appends the
 // stem to DIR/../flown.txt; exits 1 without results for the stem in $FAIL_RUN.
-std::string fakeRadvio() {
-  const std::string exe = kTmp + "/fake_radvio.sh";
+std::string fakeRadvio(const std::string& dir) {
+  const std::string exe = dir + "/fake_radvio.sh";
   writeFile(exe,
             "#!/bin/sh\n"
             "name=$(basename \"$2\" .yaml)\n"
@@ -308,11 +308,12 @@ std::vector<std::string> flown(const std::string& out) {
 class CampaignRunner : public ::testing::Test {
  protected:
   void SetUp() override {
-    out_ = kTmp + "/runner";
+    // one folder per test: ctest runs them side by side
+    out_ = kTmp + "/runner_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(out_);
     plan_ = planCampaign(monteCarlo(out_));
     writeCampaignPlan(plan_);
-    exe_ = fakeRadvio();
+    exe_ = fakeRadvio(out_);
     options_.out = std::fopen("/dev/null", "w");
   }
   void TearDown() override { std::fclose(options_.out); }

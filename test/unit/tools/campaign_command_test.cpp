@@ -93,6 +93,30 @@ TEST(CampaignCommand, OnlyFliesOneRunAndTheRestFliesTheOther) {
   EXPECT_NE(readFile(s5 + "/rio.tum"), readFile(s6 + "/rio.tum"));
 }
 
+TEST(CampaignCommand, CheckHoldsTheScenariosToTheirExpectedOutcome) {
+  // field1_short with a bound no flight meets: APE mean below 1 µm
+  std::string yaml = readFile(kField);
+  yaml = yaml.substr(0, yaml.find("\nexpected:")) +
+         "\nexpected:\n  rio: {failure_rate_max: 1, ape_mean_max_m: 0.000001}\n";
+  yaml.replace(yaml.find("name: field1_short"), 18, "name: tight");
+  fs::create_directories(kTmp);
+  std::ofstream(kTmp + "/tight.yaml") << yaml;
+  const std::string file = kTmp + "/check.yaml";
+  std::ofstream(file) << "scenarios: [tight.yaml]\nseeds: 1\nduration_s: 3\n"
+                      << "configurations: [rio]\nout: " << kTmp << "/check\n";
+  fs::remove_all(kTmp + "/check");
+  auto r = radvio({"campaign", file, "--check", "--only", "0"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  r = radvio({"campaign", file, "--check"});
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("expected outcome not met: tight: rio: APE mean"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("campaign check: 1 expectations not met"), std::string::npos)
+      << r.output;
+  r = radvio({"campaign", file});  // without --check: complete already, merged, exit 0
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
 TEST(CampaignCommand, KilledHalfWayFliesOnlyTheMissingRuns) {
   const std::string file = campaignFile("killed", 3);
   const std::string out = kTmp + "/killed";

@@ -25,4 +25,8 @@ void applySeedOptions(sim::CampaignSpec& spec, const std::optional<uint64_t>& se
 /// table. Returns the results (for --check).
 eval::CampaignResults mergeCampaignRuns(const sim::CampaignPlan& plan);
 
+/// Checks the scenarios' expected outcomes on a campaign's results (sim::checkCampaignExpectations)
+/// and prints one "expected outcome not met: ..." line per violation; returns their number.
+int printCampaignViolations(const sim::CampaignPlan& plan, const eval::CampaignResults& results);
+
 }  // namespace rvio::tools

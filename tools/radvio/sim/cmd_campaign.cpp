@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "campaign_options.h"
@@ -13,6 +14,7 @@
 #include "rvio/eval/plots.h"
 #include "rvio/process/process.h"
 #include "rvio/sim/harness/campaign.h"
+#include "rvio/sim/harness/expected_outcome.h"
 
 namespace rvio::tools {
 
@@ -55,6 +57,16 @@ eval::CampaignResults mergeCampaignRuns(const sim::CampaignPlan& plan) {
   return results;
 }
 
+int printCampaignViolations(const sim::CampaignPlan& plan, const eval::CampaignResults& results) {
+  std::map<std::string, sim::ExpectedOutcome> expected;
+  for (const sim::CampaignRunSpec& r : plan.runs) {
+    if (!expected.count(r.scenario)) expected[r.scenario] = sim::loadExpectedOutcome(r.source_file);
+  }
+  const std::vector<std::string> violations = sim::checkCampaignExpectations(results, expected);
+  for (const std::string& v : violations) std::printf("expected outcome not met: %s\n", v.c_str());
+  return static_cast<int>(violations.size());
+}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -75,6 +87,9 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 int runCampaignCommand(const CampaignArgs& args) {
+  if (args.check && args.only) {
+    throw UsageError("--check needs the merge of every run: run it without --only");
+  }
   sim::CampaignSpec spec = sim::loadCampaignSpec(args.file);
   if (args.out) spec.out = *args.out;
   applySeedOptions(spec, args.seeds, args.seed_base);
@@ -101,7 +116,12 @@ int runCampaignCommand(const CampaignArgs& args) {
       sim::flyCampaign(plan, process::selfExecutable("radvio"), options);
   if (outcome.interrupted) return 130;
   if (args.only) return outcome.failed ? 1 : 0;  // one run of many: the merge comes at the end
-  mergeCampaignRuns(plan);
+  const eval::CampaignResults results = mergeCampaignRuns(plan);
+  if (args.check) {
+    const int violations = printCampaignViolations(plan, results);
+    std::printf("campaign %s: %d expectations not met\n", spec.name.c_str(), violations);
+    if (violations > 0) return 3;
+  }
   return outcome.failed ? 1 : 0;
 }
 
@@ -130,7 +150,9 @@ CommandRun defineCampaign(CLI::App& cmd) {
       ->capture_default_str();
   cmd.add_flag("--figures", args->figures, "also draw each run's own figures");
   cmd.add_flag("--check", args->check,
-               "exit 3 if a scenario's expected outcome over the seeds is not met");
+               "exit 3 if a scenario's expected outcome is not met: its campaign\n"
+               "bounds (failure_rate_min/max, ape_mean_max_m, ...) on the statistics\n"
+               "over the seeds, its single-run bounds on every run (docs/scenarios.md)");
   return [args] { return runCampaignCommand(*args); };
 }
 

@@ -86,7 +86,7 @@ int runSuite(const SuiteArgs& args) {
   int violations = 0;
   for (const sim::CampaignRunSpec& r : plan.runs) {
     const fs::path metrics = fs::path(r.run_dir) / "metrics.json";
-    if (!fs::exists(metrics) || spec.seeds) continue;  // single-seed bounds: not per Monte Carlo run
+    if (!fs::exists(metrics) || spec.seeds) continue;  // with seeds: over the campaign, below
     try {
       const auto expected = sim::loadExpectedOutcome(r.source_file);
       for (const std::string& v :
@@ -98,7 +98,9 @@ int runSuite(const SuiteArgs& args) {
       std::printf("%s: %s\n", r.name.c_str(), e.what());
     }
   }
-  if (spec.seeds) mergeCampaignRuns(plan);  // the statistics over the seeds
+  if (spec.seeds) {  // the statistics over the seeds, and the bounds on them
+    violations = printCampaignViolations(plan, mergeCampaignRuns(plan));
+  }
   std::printf("suite: %zu runs; %d without results, %d expectations not met; table in "
               "%s/results.md and results.csv\n",
               plan.runs.size(), outcome.failed, violations, out.c_str());
