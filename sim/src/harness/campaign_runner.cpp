@@ -66,6 +66,17 @@ int tryLock(const std::string& path, int operation, std::string& holder) {
   return fd;
 }
 
+// The run folder itself: metrics.json, and the manifest's last line `state: complete` where the
+// program writes a manifest (docs/run-folders.md).
+bool runFolderComplete(const std::string& dir) {
+  if (!fs::exists(fs::path(dir) / "metrics.json")) return false;
+  const fs::path manifest = fs::path(dir) / "manifest.txt";
+  if (!fs::exists(manifest)) return true;
+  std::string text = readText(manifest.string());
+  while (!text.empty() && text.back() == '\n') text.pop_back();
+  return text.size() >= 15 && text.compare(text.size() - 15, 15, "state: complete") == 0;
+}
+
 }  // namespace
 
 std::string campaignFingerprint(const std::string& exe, const std::vector<std::string>& run_args) {
@@ -79,10 +90,19 @@ std::string campaignFingerprint(const std::string& exe, const std::vector<std::s
   return s;
 }
 
-bool runComplete(const CampaignRunSpec& run, const std::string& fingerprint) {
-  const fs::path marker = fs::path(run.run_dir) / kRunCompleteFile;
-  return fs::exists(fs::path(run.run_dir) / "metrics.json") && fs::exists(marker) &&
-         readText(marker.string()) == markerText(run, fingerprint);
+std::string runMarkerFile(const std::string& out_dir, const CampaignRunSpec& run) {
+  return (fs::path(out_dir) / "complete" / run.name).string();
+}
+
+std::string runConfigFile(const std::string& out_dir, const CampaignRunSpec& run) {
+  return (fs::path(out_dir) / "configs" / (run.name + ".yaml")).string();
+}
+
+bool runComplete(const std::string& out_dir, const CampaignRunSpec& run,
+                 const std::string& fingerprint) {
+  const std::string marker = runMarkerFile(out_dir, run);
+  return runFolderComplete(run.run_dir) && fs::exists(marker) &&
+         readText(marker) == markerText(run, fingerprint);
 }
 
 CampaignLock::CampaignLock(const std::string& out_dir, std::optional<int> only) {
@@ -126,17 +146,23 @@ CampaignOutcome runCampaign(const CampaignPlan& plan, const std::string& exe,
     status.index = run.index;
     status.name = run.name;
     status.log_file = (fs::path(log_dir) / (run.name + ".log")).string();
-    if (!options.force && runComplete(run, fingerprint)) {
+    if (!options.force && runComplete(plan.out_dir, run, fingerprint)) {
       status.skipped = true;
       ++outcome.skipped;
       outcome.runs.push_back(status);
       continue;
     }
-    // an incomplete or forced run starts from an empty folder holding its config.yaml
-    fs::remove_all(run.run_dir);
-    fs::create_directories(run.run_dir);
-    writeText((fs::path(run.run_dir) / "config.yaml").string(), run.config_yaml);
+    fs::remove(runMarkerFile(plan.out_dir, run));
+    fs::create_directories(fs::path(runConfigFile(plan.out_dir, run)).parent_path());
+    writeText(runConfigFile(plan.out_dir, run), run.config_yaml);
     RunJob job = makeRunJob(run.scenario_file, log_dir);
+    // a folder radvio run keeps a manifest of is replaced by it (--force: even a complete one);
+    // one without (a program older than manifests) is emptied here
+    if (fs::exists(fs::path(run.run_dir) / "manifest.txt")) {
+      job.extra_args.push_back("--force");
+    } else {
+      fs::remove_all(run.run_dir);
+    }
     job.name = run.name;
     job.progress_file = (fs::path(log_dir) / (run.name + ".progress")).string();
     job.log_file = status.log_file;
@@ -154,19 +180,21 @@ CampaignOutcome runCampaign(const CampaignPlan& plan, const std::string& exe,
   std::vector<std::string> run_args = options.run_args;
   const std::string runs_parent = fs::path(plan.runs.front().run_dir).parent_path().string();
   run_args.insert(run_args.begin(), {"--out", runs_parent});
+  fs::create_directories(runs_parent);
   RunJobsOptions o;
   o.jobs_at_once = options.jobs_at_once;
   o.out = options.out;
   o.already_done = outcome.skipped;
   o.on_finished = [&](RunJob& j) {
     const CampaignRunSpec& run = *by_name.at(j.name);
-    if (j.exit_code == 0 && !fs::exists(fs::path(run.run_dir) / "metrics.json")) {
-      j.exit_code = 1;  // exited 0 without results: not complete
-      std::ofstream(j.log_file, std::ios::app) << "radvio campaign: no metrics.json in "
-                                               << run.run_dir << "\n";
+    if (j.exit_code == 0 && !runFolderComplete(run.run_dir)) {
+      j.exit_code = 1;  // exited 0 without a complete folder: not complete
+      std::ofstream(j.log_file, std::ios::app) << "radvio campaign: " << run.run_dir
+                                               << " is not complete (metrics.json, manifest)\n";
     }
     if (j.exit_code == 0) {
-      writeText((fs::path(run.run_dir) / kRunCompleteFile).string(), markerText(run, fingerprint));
+      fs::create_directories(fs::path(runMarkerFile(plan.out_dir, run)).parent_path());
+      writeText(runMarkerFile(plan.out_dir, run), markerText(run, fingerprint));
     }
   };
   const RunJobsResult r = runJobs(jobs, exe, run_args, o);

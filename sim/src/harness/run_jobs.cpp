@@ -26,6 +26,7 @@ std::optional<process::Child> start(RunJob& job, const std::string& exe,
                                     const std::vector<std::string>& run_args) {
   std::vector<std::string> argv = {exe, "run", job.scenario_file, "--progress", job.progress_file};
   argv.insert(argv.end(), run_args.begin(), run_args.end());
+  argv.insert(argv.end(), job.extra_args.begin(), job.extra_args.end());
   job.started = true;
   try {
     return process::spawn(argv, {process::Output::toFile(job.log_file), ""});

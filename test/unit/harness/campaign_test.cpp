@@ -283,13 +283,15 @@ TEST(CampaignPlan, RunsCsvRoundTrip) {
 // ---- the runner, with a stand-in for radvio ----
 
 // `fake run FILE --progress P --out DIR ...`: writes DIR/<file stem>/metrics.json and appends the
-// stem to DIR/../flown.txt; exits 1 without results for the stem in $FAIL_RUN.
+// stem (and " --force" if given) to DIR/../flown.txt; exits 1 without results for the stem in $FAIL_RUN.
 std::string fakeRadvio(const std::string& dir) {
   const std::string exe = dir + "/fake_radvio.sh";
   writeFile(exe,
             "#!/bin/sh\n"
             "name=$(basename \"$2\" .yaml)\n"
+            "case \" $* \" in *\" --force \"*) name=\"$name --force\";; esac\n"
             "echo \"$name\" >> \"$6/../flown.txt\"\n"
+            "name=$(basename \"$2\" .yaml)\n"
             "[ \"$name\" = \"$FAIL_RUN\" ] && exit 1\n"
             "mkdir -p \"$6/$name\" && echo '{}' > \"$6/$name/metrics.json\"\n");
   fs::permissions(exe, fs::perms::owner_all);
@@ -330,8 +332,9 @@ TEST_F(CampaignRunner, CompleteRunsAreNotFlownAgain) {
   EXPECT_EQ(first.failed, 0);
   EXPECT_EQ(flown(out_).size(), 6u);
   for (const CampaignRunSpec& r : plan_.runs) {
-    EXPECT_TRUE(fs::exists(r.run_dir + "/complete")) << r.name;
-    EXPECT_EQ(readFile(r.run_dir + "/config.yaml"), r.config_yaml);
+    EXPECT_TRUE(fs::exists(runMarkerFile(out_, r))) << r.name;
+    EXPECT_EQ(readFile(runConfigFile(out_, r)), r.config_yaml);
+    EXPECT_EQ(fs::directory_iterator(r.run_dir)->path().filename(), "metrics.json");  // alone
   }
   const CampaignOutcome again = fly();
   EXPECT_EQ(again.flown, 0);
@@ -345,9 +348,9 @@ TEST_F(CampaignRunner, CompleteRunsAreNotFlownAgain) {
 TEST_F(CampaignRunner, IncompleteRunsAreFlownAgain) {
   fly();
   flown(out_);
-  fs::remove(plan_.runs[1].run_dir + "/complete");  // killed after metrics.json
-  fs::remove_all(plan_.runs[4].run_dir);            // killed early
-  writeFile(plan_.runs[2].run_dir + "/complete", "complete: something else\n");  // another run's
+  fs::remove(runMarkerFile(out_, plan_.runs[1]));  // killed after metrics.json
+  fs::remove_all(plan_.runs[4].run_dir);          // killed early
+  writeFile(runMarkerFile(out_, plan_.runs[2]), "complete: something else\n");  // another run's
   const CampaignOutcome o = fly();
   EXPECT_EQ(o.flown, 3);
   EXPECT_EQ(o.skipped, 3);
@@ -362,12 +365,29 @@ TEST_F(CampaignRunner, AFailedRunStaysIncomplete) {
   unsetenv("FAIL_RUN");
   EXPECT_EQ(o.failed, 1);
   EXPECT_NE(o.runs[3].exit_code, 0);
-  EXPECT_FALSE(runComplete(plan_.runs[3], campaignFingerprint(exe_, {})));
-  EXPECT_TRUE(runComplete(plan_.runs[2], campaignFingerprint(exe_, {})));
+  EXPECT_FALSE(runComplete(out_, plan_.runs[3], campaignFingerprint(exe_, {})));
+  EXPECT_TRUE(runComplete(out_, plan_.runs[2], campaignFingerprint(exe_, {})));
   flown(out_);
   const CampaignOutcome retry = fly();
   EXPECT_EQ(retry.flown, 1);
   EXPECT_EQ(flown(out_), std::vector<std::string>{plan_.runs[3].name});
+}
+
+TEST_F(CampaignRunner, TheRunFoldersManifestDecidesToo) {
+  fly();
+  flown(out_);
+  writeFile(plan_.runs[0].run_dir + "/manifest.txt", "radvio output folder\nstate: writing\n");
+  writeFile(plan_.runs[1].run_dir + "/manifest.txt",
+            "radvio output folder\nfile metrics.json\nstate: complete\n");
+  const CampaignOutcome o = fly();
+  EXPECT_EQ(o.flown, 1);  // the run killed while writing; radvio run replaces it (--force)
+  EXPECT_EQ(flown(out_), std::vector<std::string>{plan_.runs[0].name + " --force"});
+  options_.force = true;  // every run: --force only where a manifest is
+  fly();
+  const std::vector<std::string> all = flown(out_);
+  EXPECT_EQ(std::count_if(all.begin(), all.end(),
+                          [](const std::string& l) { return l.find("--force") != std::string::npos; }),
+            2);
 }
 
 TEST_F(CampaignRunner, OnlyFliesOneRun) {

@@ -35,6 +35,12 @@ std::string campaignFile(const std::string& name, int seeds) {
 
 fs::file_time_type modified(const std::string& path) { return fs::last_write_time(path); }
 
+// The run folder of a completion marker DIR/complete/<run>: DIR/runs/<run>.
+std::string runFolder(const std::string& marker) {
+  const fs::path m(marker);
+  return (m.parent_path().parent_path() / "runs" / m.filename()).string();
+}
+
 TEST(CampaignCommand, BadInputIsRefusedBeforeFlying) {
   fs::create_directories(kTmp);
   const std::string bad = kTmp + "/bad.yaml";
@@ -65,10 +71,11 @@ TEST(CampaignCommand, OnlyFliesOneRunAndTheRestFliesTheOther) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string s5 = out + "/runs/field1_short_s5", s6 = out + "/runs/field1_short_s6";
   EXPECT_FALSE(fs::exists(s5)) << r.output;
-  ASSERT_TRUE(fs::exists(s6 + "/complete")) << r.output;
+  ASSERT_TRUE(fs::exists(out + "/complete/field1_short_s6")) << r.output;
   EXPECT_TRUE(fs::exists(s6 + "/metrics.json"));
-  EXPECT_NE(readFile(s6 + "/config.yaml").find("\nseed: 6\n"), std::string::npos);
-  EXPECT_NE(readFile(s6 + "/config.yaml").find("campaign_draws:"), std::string::npos);
+  const std::string config = readFile(out + "/configs/field1_short_s6.yaml");
+  EXPECT_NE(config.find("\nseed: 6\n"), std::string::npos) << config;
+  EXPECT_NE(config.find("campaign_draws:"), std::string::npos) << config;
   EXPECT_EQ(readFile(out + "/runs.csv"),
             "index,scenario,variant,seed,run_dir,scenario_file\n"
             "0,field1_short,,5," + s5 + "," + out + "/scenarios/field1_short_s5.yaml\n"
@@ -81,7 +88,7 @@ TEST(CampaignCommand, OnlyFliesOneRunAndTheRestFliesTheOther) {
   EXPECT_NE(r.output.find("1 of 2 runs complete already"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("2 runs: 1 flown (0 failed), 1 complete already"), std::string::npos)
       << r.output;
-  EXPECT_TRUE(fs::exists(s5 + "/complete"));
+  EXPECT_TRUE(fs::exists(out + "/complete/field1_short_s5"));
   EXPECT_EQ(modified(s6 + "/metrics.json"), before);  // not flown again
   // merged: one row per run x configuration
   const std::string csv = readFile(out + "/campaign.csv");
@@ -124,26 +131,27 @@ TEST(CampaignCommand, KilledHalfWayFliesOnlyTheMissingRuns) {
   rvio::process::Child c = rvio::process::spawn(
       {RVIO_RADVIO_EXE, "campaign", file, "--jobs", "1"},
       {rvio::process::Output::toFile(kTmp + "/killed.log"), ""});
-  const std::vector<std::string> runs = {out + "/runs/field1_short_s5",
-                                         out + "/runs/field1_short_s6",
-                                         out + "/runs/field1_short_s7"};
+  // the campaign's completion markers of its three runs
+  const std::vector<std::string> runs = {out + "/complete/field1_short_s5",
+                                         out + "/complete/field1_short_s6",
+                                         out + "/complete/field1_short_s7"};
   const auto t0 = std::chrono::steady_clock::now();
-  while (!fs::exists(runs[0] + "/complete") &&
+  while (!fs::exists(runs[0]) &&
          std::chrono::steady_clock::now() - t0 < std::chrono::seconds(240)) {
     ASSERT_FALSE(c.poll()) << readFile(kTmp + "/killed.log");
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  ASSERT_TRUE(fs::exists(runs[0] + "/complete")) << readFile(kTmp + "/killed.log");
+  ASSERT_TRUE(fs::exists(runs[0])) << readFile(kTmp + "/killed.log");
   c.kill(SIGTERM);
   EXPECT_EQ(c.wait(), 130) << readFile(kTmp + "/killed.log");
   EXPECT_NE(readFile(kTmp + "/killed.log").find("INTERRUPTED"), std::string::npos);
   std::vector<std::string> complete;
   for (const std::string& r : runs) {
-    if (fs::exists(r + "/complete")) complete.push_back(r);
+    if (fs::exists(r)) complete.push_back(r);
   }
   ASSERT_LT(complete.size(), 3u);
   std::vector<fs::file_time_type> times;
-  for (const std::string& r : complete) times.push_back(modified(r + "/metrics.json"));
+  for (const std::string& r : complete) times.push_back(modified(runFolder(r) + "/metrics.json"));
 
   const auto r = radvio({"campaign", file, "--jobs", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -151,9 +159,9 @@ TEST(CampaignCommand, KilledHalfWayFliesOnlyTheMissingRuns) {
             std::string::npos)
       << r.output;
   for (size_t i = 0; i < complete.size(); ++i) {
-    EXPECT_EQ(modified(complete[i] + "/metrics.json"), times[i]) << complete[i];
+    EXPECT_EQ(modified(runFolder(complete[i]) + "/metrics.json"), times[i]) << complete[i];
   }
-  for (const std::string& run : runs) EXPECT_TRUE(fs::exists(run + "/complete")) << run;
+  for (const std::string& run : runs) EXPECT_TRUE(fs::exists(run)) << run;
   // the merge of the three seeds: every statistic recomputed from campaign.csv agrees
   const auto check = rvio::process::runProcess(
       {"python3", std::string(RVIO_SOURCE_DIR) + "/tools/check_campaign_stats.py", out});

@@ -131,8 +131,8 @@ CommandRun defineCampaign(CLI::App& cmd) {
       "Fly a campaign: scenarios x sweep values x seeds, each run by its own radvio run\n"
       "process (--jobs at a time, logs in DIR/logs/), then merge them. Writes DIR/runs.csv\n"
       "(index,scenario,variant,seed,run_dir,scenario_file: the run list any executor can\n"
-      "use with --only K), DIR/scenarios/ (each run's scenario), DIR/runs/<run>/ (each run\n"
-      "folder with its config.yaml: the effective scenario and every Monte Carlo draw).\n"
+      "use with --only K), DIR/scenarios/ (each run's scenario), DIR/configs/ (each run's\n"
+      "effective scenario and every Monte Carlo draw), DIR/runs/<run>/ (the run folders).\n"
       "A run whose folder is complete is not flown again (--force re-flies it); a crashed\n"
       "or killed run is. The file format and the Monte Carlo draws: docs/campaigns.md.");
   cmd.add_option("FILE.yaml", args->file, "the campaign file")->required()->type_name("");

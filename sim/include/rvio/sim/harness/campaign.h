@@ -17,10 +17,12 @@
 // `scene_seeds` (then scene.seed = the seed too). Without `seeds` a run keeps its scenario's
 // seed and priors: a one-run-per-scenario campaign flies exactly what `radvio run` flies.
 //
-// Resume: a run folder is complete when it holds `complete` (written by the runner after the
-// run's process exited 0 with metrics.json in place; it records a hash of the run's scenario
-// text, the program and its arguments). Anything else, a crash, a kill, a changed scenario, a
-// rebuilt radvio, is re-flown; `force` re-flies all.
+// Resume: a run is complete when its run folder is (metrics.json, and a manifest.txt, where the
+// program writes one, saying `state: complete`) and the campaign's marker `<out>/complete/<run>`
+// (written by the runner after the run's process exited 0) holds a hash of the run's scenario
+// text, the program and its arguments. Anything else, a crash, a kill, a changed scenario, a
+// rebuilt radvio, is re-flown; `force` re-flies all. Nothing of the campaign's goes into a run
+// folder: `radvio run` alone writes there (re-flying a folder with a manifest passes --force).
 #pragma once
 
 #include <cstdint>
@@ -74,7 +76,7 @@ struct CampaignRunSpec {
   std::string run_dir;        ///< out/<runs_subdir>/<name>
   std::string scenario_file;  ///< out/scenarios/<name>.yaml, written by writeCampaignPlan
   std::string scenario_yaml;  ///< that file's text (validated)
-  std::string config_yaml;    ///< the run's config.yaml: effective scenario and every draw
+  std::string config_yaml;    ///< its config: the effective scenario and every draw
   std::string source_file;    ///< the scenario file it derives from (for expected outcomes)
 };
 
@@ -120,11 +122,14 @@ std::vector<CampaignRunSpec> parseRunsCsv(const std::string& text, const std::st
 /// path, size and modification time: a rebuilt radvio re-flies) and the `radvio run` arguments.
 std::string campaignFingerprint(const std::string& exe, const std::vector<std::string>& run_args);
 
-/// True when `run`'s folder holds metrics.json and the completion marker for exactly its
-/// scenario text and `fingerprint`.
-bool runComplete(const CampaignRunSpec& run, const std::string& fingerprint);
-/// The marker's file name inside a run folder.
-inline constexpr const char* kRunCompleteFile = "complete";
+/// True when `run`'s folder is complete and the campaign's marker of it (in `out_dir`) is for
+/// exactly its scenario text and `fingerprint`.
+bool runComplete(const std::string& out_dir, const CampaignRunSpec& run,
+                 const std::string& fingerprint);
+/// The campaign's completion marker of a run: out_dir/complete/<run name>.
+std::string runMarkerFile(const std::string& out_dir, const CampaignRunSpec& run);
+/// The run's config (effective scenario, then the draws): out_dir/configs/<run name>.yaml.
+std::string runConfigFile(const std::string& out_dir, const CampaignRunSpec& run);
 
 /// An exclusive lock on out_dir/campaign.lock (flock: released when the process ends, however it
 /// ends, so a stale file of a dead process never blocks). With `only`, a shared lock on the
@@ -172,8 +177,8 @@ CampaignOutcome flyCampaign(const CampaignPlan& plan, const std::string& exe,
 
 /// Flies every run of `plan` that is not complete (or all with `force`), `jobs_at_once` at a
 /// time, as `exe run <scenario_file> --out <run parent> <run_args>` with one progress display;
-/// writes each run's config.yaml before and its marker after a successful flight. The caller
-/// holds the CampaignLock and has written the plan.
+/// writes each run's config before and its marker after a successful flight. The caller holds
+/// the CampaignLock and has written the plan.
 CampaignOutcome runCampaign(const CampaignPlan& plan, const std::string& exe,
                             const CampaignRunOptions& options);
 

@@ -2,7 +2,7 @@
 // never a fork of a process that holds OSMesa or MuJoCo state), a few at a time, with a progress
 // display. The campaign runner's (campaign.h) executor.
 //
-// Each child runs `EXE run SCENARIO --progress PROGRESS_FILE RUN_ARGS...`, its stdout and stderr
+// Each child runs `EXE run SCENARIO --progress PROGRESS_FILE RUN_ARGS... EXTRA_ARGS...`, its stdout and stderr
 // in LOG_FILE; it rewrites the progress file with "sim_s total_s wall_s" every simulated second.
 #pragma once
 
@@ -16,6 +16,7 @@ namespace rvio::sim {
 struct RunJob {
   std::string scenario_file, name;     ///< name: the run folder's (the scenario's `name`)
   std::string progress_file, log_file;
+  std::vector<std::string> extra_args;  ///< after the run arguments, for this job alone
   // filled while running
   bool started = false, done = false;
   int exit_code = -1;  ///< 128 + N if killed by signal N, 127 if it could not start
