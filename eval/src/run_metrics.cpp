@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "rvio/eval/ape.h"
+#include "rvio/eval/atomic_file.h"
 #include "rvio/eval/drift.h"
 #include "rvio/eval/rpe.h"
 
@@ -349,17 +350,7 @@ RunMetrics runMetricsFromJson(const Json& json, const std::string& source) {
 }
 
 void writeRunMetrics(const std::string& path, const RunMetrics& metrics) {
-  // to a temporary name, then renamed: a reader never sees half a file
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error(path + ": cannot be written");
-    out << dumpJson(toJson(metrics)) << "\n";
-    if (!out.flush()) throw std::runtime_error(path + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    throw std::runtime_error(path + ": cannot be written (rename)");
-  }
+  writeFileAtomically(path, dumpJson(toJson(metrics)) + "\n");  // a merge never reads half of it
 }
 
 RunMetrics readRunMetrics(const std::string& path) {
