@@ -51,6 +51,15 @@ rvio_add_tests(unit/stream unit stream)
 rvio_add_tests(unit/pipeline unit pipeline)
 rvio_add_tests(unit/harness unit harness)
 rvio_add_tests(unit/tools unit process eval stream estimator)
+# ROS 1 (docs/ros.md): the bag tests of the tools run, or check the refusal, as radvio was built
+if(TARGET ros)
+  rvio_add_tests(unit/ros unit ros ROS1::bag)  # the tests write damaged bags themselves
+endif()
+foreach(t rosbag_command_test ros_bridge_test)
+  if(TARGET ${t})
+    target_compile_definitions(${t} PRIVATE RVIO_WITH_ROS=$<BOOL:${RVIO_ROS}>)
+  endif()
+endforeach()
 rvio_add_tests(scenario scenario process eval harness)
 rvio_add_tests(slow slow process eval)
 

@@ -27,6 +27,16 @@ target_compile_definitions(radvio-sim PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_
                                               RVIO_SIMULATOR_PROGRAM=1)
 add_dependencies(radvio radvio-sim)
 
+# ROS 1 bags (docs/ros.md): replay BAG.bag in radvio, record --format rosbag in radvio-sim; without
+# ROS both say so when asked for a bag.
+target_sources(radvio-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/radvio/sim/record_rosbag.cpp)
+if(RVIO_ROS)
+  foreach(program radvio radvio-sim)
+    target_link_libraries(${program} PRIVATE ros)
+    target_compile_definitions(${program} PRIVATE RVIO_WITH_ROS=1)
+  endforeach()
+endif()
+
 if(RVIO_BUILD_BENCHMARKS)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   foreach(src ${bench_sources})

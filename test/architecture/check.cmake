@@ -66,7 +66,7 @@ if(MODE STREQUAL "includes")
   file(GLOB_RECURSE all ${ROOT}/base/*.h ${ROOT}/base/*.cpp ${ROOT}/estimator/*.h
        ${ROOT}/estimator/*.cpp ${ROOT}/eval/*.h ${ROOT}/eval/*.cpp ${ROOT}/scenes/*.h
        ${ROOT}/scenes/*.cpp ${ROOT}/sensors/*.h ${ROOT}/sensors/*.cpp ${ROOT}/sim/*.h
-       ${ROOT}/sim/*.cpp)
+       ${ROOT}/sim/*.cpp ${ROOT}/ros/*.h ${ROOT}/ros/*.cpp)
   foreach(f ${all})
     if(NOT f IN_LIST owned)
       string(APPEND bad "\n  ${f}: in no library's rule (test/architecture/rules.cmake)")

@@ -4,8 +4,10 @@
 #   RVIO_LINKS_<lib>     the libraries of ours it may link
 #   RVIO_EXTERNAL_<lib>  forbidden external headers it may include all the same (a regex)
 # Forbidden external headers unless named: MuJoCo, OpenGL/OSMesa, ROS.
-set(RVIO_FORBIDDEN_EXTERNAL "^(mujoco/|GL/|ros/|rosbag/|sensor_msgs/|nav_msgs/|geometry_msgs/)")
-set(RVIO_RULES core config process estimator eval scenes sensors stream pipeline world render harness)
+set(RVIO_ROS_HEADERS "ros/|rosbag/|sensor_msgs/|nav_msgs/|geometry_msgs/|std_msgs/|tf2_msgs/|rosgraph_msgs/")
+set(RVIO_FORBIDDEN_EXTERNAL "^(mujoco/|GL/|${RVIO_ROS_HEADERS})")
+set(RVIO_RULES core config process estimator eval scenes sensors stream pipeline world render harness
+    ros)
 
 set(RVIO_FILES_core base/include/rvio/core)
 set(RVIO_INCLUDES_core rvio/core/)
@@ -60,9 +62,15 @@ set(RVIO_INCLUDES_harness rvio/core/ rvio/config/ rvio/process/ rvio/sensors/ rv
     rvio/estimator/ rvio/eval/ rvio/sim/)
 set(RVIO_LINKS_harness pipeline stream world render scenes sensors eval config process)
 
+# ROS 1 bags and nodes (built when ROS is found): the only library that includes ROS headers.
+set(RVIO_FILES_ros ros)
+set(RVIO_INCLUDES_ros rvio/core/ rvio/config/ rvio/eval/ rvio/sim/stream/ rvio/ros/)
+set(RVIO_LINKS_ros core config stream eval)
+set(RVIO_EXTERNAL_ros "^(${RVIO_ROS_HEADERS})")
+
 # Test folders test/unit/<folder> follow the rules of these libraries.
 set(RVIO_TESTS_base config process)
-foreach(lib estimator eval sensors stream pipeline world render harness)
+foreach(lib estimator eval sensors stream pipeline world render harness ros)
   set(RVIO_TESTS_${lib} ${lib})
 endforeach()
 

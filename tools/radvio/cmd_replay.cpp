@@ -7,6 +7,7 @@
 
 #include "command.h"
 #include "option_checks.h"
+#include "replay_bag.h"
 #include "run_common.h"
 #include "rvio/sim/stream/dataset.h"
 
@@ -17,20 +18,23 @@ struct ReplayArgs {
   std::string dataset;
   std::string out = "runs";
   std::string configs = "rio,vio,radvio,rrxio";
-  std::optional<std::string> name;
+  std::optional<std::string> name, bag_config;
   std::optional<int> jobs;
   bool save_features = false, no_figures = false, no_faults = false;
   EstimatorArgs estimator;
 };
 
-int runReplay(const ReplayArgs& args) {
+// A recording: sim::DatasetReader, or ros1::BagReader (the same interface). `open` reads it.
+template <typename Open>
+int replayRecording(const ReplayArgs& args, Open&& open) {
   try {
     const auto configs = configurationList(args.configs);
     // a bad --estimator-config file is found before the dataset is read
     sim::EstimatorSettings settings = estimatorSettings(args.estimator);
     const int jobs = args.jobs.value_or(static_cast<int>(configs.size()));
     const auto t0 = std::chrono::steady_clock::now();
-    const sim::DatasetReader dataset(args.dataset);
+    const auto recording = open();
+    const auto& dataset = *recording;
     if (dataset.calibration().radar && !dataset.calibration().radar->doppler_noise_std_mps) {
       std::cerr << "radvio replay: radar0/radar.yaml states no doppler_noise_std_mps: the Doppler "
                    "noise variance is the estimator's default, "
@@ -56,7 +60,8 @@ int runReplay(const ReplayArgs& args) {
     run.ground_truth = sim::groundTruthTrajectory(dataset.groundTruth());
     if (run.ground_truth.empty()) {
       std::cerr << "radvio replay: " << args.dataset
-                << " has no state_groundtruth_estimate0/data.csv: the estimates are written "
+                << " has no ground truth (a dataset's state_groundtruth_estimate0/data.csv, a "
+                   "bag's pose topic): the estimates are written "
                    "without metrics\n";
     }
     run.length_m = dataset.info().length_m;
@@ -87,6 +92,16 @@ int runReplay(const ReplayArgs& args) {
   }
 }
 
+int runReplay(const ReplayArgs& args) {
+  if (std::filesystem::path(args.dataset).extension() == ".bag") {
+    return replayBag(args.dataset, args.bag_config, [&](auto open) {
+      return replayRecording(args, open);
+    });
+  }
+  if (args.bag_config) throw UsageError("--bag-config: only for a BAG.bag, not a dataset folder");
+  return replayRecording(args, [&] { return std::make_unique<sim::DatasetReader>(args.dataset); });
+}
+
 CommandRun defineReplay(CLI::App& cmd) {
   auto args = std::make_shared<ReplayArgs>();
   cmd.footer("Run estimator configurations on a dataset folder (EuRoC/ASL layout, see\n"
@@ -94,7 +109,14 @@ CommandRun defineReplay(CLI::App& cmd) {
              "does; for a recording of a run, with the same seed, the estimates are\n"
              "byte-identical.");
   // not checked while parsing: the dataset reader names what is missing (an input error, exit 1)
-  cmd.add_option("DATASET", args->dataset, "the dataset folder")->required()->type_name("");
+  cmd.add_option("DATASET", args->dataset, "the dataset folder, or a ROS 1 BAG.bag (docs/ros.md)")
+      ->required()
+      ->type_name("");
+  cmd.add_option("--bag-config", args->bag_config,
+                 "for a BAG.bag: its topics, point fields, frames and calibration\n"
+                 "files, or preset: radvio (default, what record --format rosbag\n"
+                 "writes), radvio-released, irs, brio, ti-mmwave (docs/ros.md)")
+      ->type_name("MAP.yaml");
   cmd.add_option("--out", args->out, "folder for the run folder")
       ->type_name("DIR")
       ->capture_default_str();

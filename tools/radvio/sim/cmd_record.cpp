@@ -5,6 +5,7 @@
 
 #include "command.h"
 #include "option_checks.h"
+#include "record_rosbag.h"
 #include "run_common.h"
 #include "rvio/sim/harness/live_run.h"
 
@@ -15,6 +16,8 @@ struct RecordArgs {
   std::string scenario_file, out;
   std::optional<uint64_t> seed;
   int png_compression = sim::DatasetWriter::kDefaultPngCompressionLevel;
+  std::string format = "dataset";
+  std::optional<std::string> bag_config;
 };
 
 int runRecord(const RecordArgs& args) {
@@ -24,6 +27,7 @@ int runRecord(const RecordArgs& args) {
                 "scenario's faults:, which radvio replay applies (--no-faults: it does not)\n");
   }
   if (args.seed) scenario.seed = *args.seed;
+  if (args.format == "rosbag") return recordRosbag(scenario, args.out, args.bag_config);
   const std::string& dir = args.out;
   // dataset.yaml needs the flight's length and duration: written again after the flight
   sim::DatasetWriter writer(dir, sim::DatasetInfo{}, sim::scenarioCalibration(scenario),
@@ -59,6 +63,15 @@ CommandRun defineRecord(CLI::App& cmd) {
                  "folder, ~1 ms more per frame")
       ->type_name("LEVEL")
       ->check(integerIn(0, sim::DatasetWriter::kMaxPngCompressionLevel));
+  cmd.add_option("--format", args->format,
+                 "dataset (default): the dataset folder; rosbag: one ROS 1 bag\n"
+                 "file, --out RUN.bag (docs/ros.md)")
+      ->type_name("FORMAT")
+      ->check(CLI::IsMember({"dataset", "rosbag"}));
+  cmd.add_option("--bag-config", args->bag_config,
+                 "with --format rosbag: the bag's topics and frames (a layout\n"
+                 "file, docs/ros.md; default: the radvio layout)")
+      ->type_name("MAP.yaml");
   return [args] { return runRecord(*args); };
 }
 
