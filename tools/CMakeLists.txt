@@ -35,6 +35,12 @@ if(RVIO_ROS)
     target_link_libraries(${program} PRIVATE ros)
     target_compile_definitions(${program} PRIVATE RVIO_WITH_ROS=1)
   endforeach()
+  target_link_libraries(radvio-sim PRIVATE ROS1::node)  # ros-bridge
+  # radvio_node: the built-in estimator as a ROS 1 node (no simulator)
+  add_executable(radvio_node radvio/ros_node.cpp)
+  target_link_libraries(radvio_node PRIVATE ros pipeline ROS1::node CLI11::CLI11)
+  rvio_target_defaults(radvio_node)
+  add_dependencies(radvio radvio_node)
 endif()
 
 if(RVIO_BUILD_BENCHMARKS)

@@ -36,6 +36,8 @@ constexpr CommandInfo kCommands[] = {
      Program::kSimulator},
     {"record", "fly a scenario and write it as a dataset folder", Program::kSimulator},
     {"sim", "fly a scenario headless: ground truth, IMU and radar", Program::kSimulator},
+    {"ros-bridge", "fly a scenario live on ROS 1 and score an external odometry node",
+     Program::kSimulator},
     {"replay", "run the estimator on a dataset folder", Program::kRadvio},
     {"eval", "score an estimate against ground truth (TUM files)", Program::kRadvio},
     {"table", "results table (results.md, results.csv) from runs", Program::kRadvio},
