@@ -40,7 +40,10 @@ if(RVIO_WITH_ROS STREQUAL "ON")
 elseif(RVIO_WITH_ROS STREQUAL "AUTO")
   find_package(ROS1)
 endif()
-set(RVIO_ROS ${ROS1_FOUND})  # the ROS parts are built
+set(RVIO_ROS OFF)  # the ROS parts are built
+if(ROS1_FOUND)
+  set(RVIO_ROS ON)
+endif()
 message(STATUS "ROS 1 parts (RVIO_WITH_ROS=${RVIO_WITH_ROS}): ${RVIO_ROS}")
 
 add_subdirectory(base)

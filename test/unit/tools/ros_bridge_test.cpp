@@ -113,3 +113,24 @@ TEST_F(RosMaster, BridgeScoresRadvioNodeAsTheBuiltInRadvio) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RosBridge, NoMasterIsAClearError) {
+  if (!RVIO_WITH_ROS) {
+    const auto r = radvio({"ros-bridge", kShort, "--odometry-topic", "/radvio/odometry"});
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("built without ROS 1"), std::string::npos) << r.output;
+    return;
+  }
+  const fs::path home = fs::path(RVIO_TEST_TMP_DIR) / "ros_bridge_no_master";  // not kTmp: the
+  fs::create_directories(home);                            // fixture's case runs in parallel
+  const std::string uri = "http://127.0.0.1:" + std::to_string(freePort());
+  ::setenv("ROS_MASTER_URI", uri.c_str(), 1);
+  ::setenv("ROS_HOME", home.c_str(), 1);
+  const auto r = radvio({"ros-bridge", kShort, "--odometry-topic", "/radvio/odometry"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("no ROS master at " + uri), std::string::npos) << r.output;
+}
+
+}  // namespace
