@@ -31,6 +31,22 @@ target_compile_definitions(radvio-sim PRIVATE RVIO_SOURCE_DIR="${PROJECT_SOURCE_
                                               RVIO_SIMULATOR_PROGRAM=1)
 add_dependencies(radvio radvio-sim)
 
+# ROS 1 bags (docs/ros.md): replay BAG.bag in radvio, record --format rosbag in radvio-sim; without
+# ROS both say so when asked for a bag.
+target_sources(radvio-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/radvio/sim/record_rosbag.cpp)
+if(RVIO_ROS)
+  foreach(program radvio radvio-sim)
+    target_link_libraries(${program} PRIVATE ros)
+    target_compile_definitions(${program} PRIVATE RVIO_WITH_ROS=1)
+  endforeach()
+  target_link_libraries(radvio-sim PRIVATE ROS1::node)  # ros-bridge
+  # radvio_node: the built-in estimator as a ROS 1 node (no simulator)
+  add_executable(radvio_node radvio/ros_node.cpp)
+  target_link_libraries(radvio_node PRIVATE ros pipeline ROS1::node CLI11::CLI11)
+  rvio_target_defaults(radvio_node)
+  add_dependencies(radvio radvio_node)
+endif()
+
 if(RVIO_BUILD_BENCHMARKS)
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   foreach(src ${bench_sources})

@@ -1,10 +1,13 @@
 // radvio record SCENARIO.yaml --out DATASET: fly a scenario and write its sensor stream and
 // ground truth as a dataset folder (EuRoC/ASL layout, rvio/sim/dataset.h).
+#include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "command.h"
 #include "option_checks.h"
+#include "record_rosbag.h"
 #include "run_common.h"
 #include "rvio/sim/harness/live_run.h"
 
@@ -16,6 +19,8 @@ struct RecordArgs {
   std::optional<uint64_t> seed;
   int png_compression = sim::DatasetWriter::kDefaultPngCompressionLevel;
   bool force = false;
+  std::string format = "dataset";
+  std::optional<std::string> bag_config;
 };
 
 int runRecord(const RecordArgs& args) {
@@ -25,6 +30,20 @@ int runRecord(const RecordArgs& args) {
                 "scenario's faults:, which radvio replay applies (--no-faults: it does not)\n");
   }
   if (args.seed) scenario.seed = *args.seed;
+  if (args.format == "rosbag") {
+    // a bag is one file: never written over without --force, and never a folder or a device
+    std::error_code ec;
+    const auto status = std::filesystem::symlink_status(args.out, ec);
+    if (std::filesystem::exists(status)) {
+      if (!std::filesystem::is_regular_file(status)) {
+        throw std::runtime_error(args.out + ": exists and is not a bag file; give a new file name");
+      }
+      if (!args.force) {
+        throw std::runtime_error(args.out + ": exists; --force writes over it");
+      }
+    }
+    return recordRosbag(scenario, args.out, args.bag_config);
+  }
   // a folder holding anything we did not write is refused: record never removes a dataset
   eval::OutputFolder folder = claimFolder(args.out, args.force, "dataset folder");
   const std::string& dir = args.out;
@@ -64,6 +83,15 @@ CommandRun defineRecord(CLI::App& cmd) {
                  "folder, ~1 ms more per frame")
       ->type_name("LEVEL")
       ->check(integerIn(0, sim::DatasetWriter::kMaxPngCompressionLevel));
+  cmd.add_option("--format", args->format,
+                 "dataset (default): the dataset folder; rosbag: one ROS 1 bag\n"
+                 "file, --out RUN.bag (docs/ros.md)")
+      ->type_name("FORMAT")
+      ->check(CLI::IsMember({"dataset", "rosbag"}));
+  cmd.add_option("--bag-config", args->bag_config,
+                 "with --format rosbag: the bag's topics and frames (a layout\n"
+                 "file, docs/ros.md; default: the radvio layout)")
+      ->type_name("MAP.yaml");
   return [args] { return runRecord(*args); };
 }
 
