@@ -107,26 +107,6 @@ std::string dumpJson(const Json& json) {
 
 namespace {
 
-/// An open object or array while parsing, to name a key's place ("configurations.rio.status").
-struct Level {
-  bool object = false;
-  std::set<std::string> keys;
-  std::string key;   // object: the current member
-  size_t index = 0;  // array: the current element
-};
-
-std::string placeOf(const std::vector<Level>& open) {
-  std::string out;
-  for (const Level& l : open) {
-    if (l.object) {
-      out += (out.empty() ? "" : ".") + l.key;
-    } else {
-      out += "[" + std::to_string(l.index) + "]";
-    }
-  }
-  return out;
-}
-
 /// nlohmann's message without its "[json.exception.parse_error.101] parse error at line 3,
 /// column 7: " prefix.
 std::string message(std::string what) {
@@ -156,49 +136,117 @@ std::string lineColumn(const std::string& text, size_t byte) {
   return std::to_string(line) + ":" + std::to_string(at - line_start + 1);
 }
 
+/// Builds the document from nlohmann's SAX events, refusing a duplicate key and a nesting deeper
+/// than kMaxJsonDepth as it goes. Its own builder rather than nlohmann's: ordered_json looks each
+/// new key up among the keys before it, quadratic in the keys of an object (100 000 keys: a
+/// minute); the keys seen are kept here in a set, and each member is appended.
+class Builder : public nlohmann::json_sax<Json> {
+ public:
+  Builder(const std::string& text, const std::string& source) : text_(text), source_(source) {}
+
+  Json take() { return std::move(root_); }
+
+  bool null() override { return put(Json(nullptr)); }
+  bool boolean(bool value) override { return put(Json(value)); }
+  bool number_integer(number_integer_t value) override { return put(Json(value)); }
+  bool number_unsigned(number_unsigned_t value) override { return put(Json(value)); }
+  bool number_float(number_float_t value, const string_t&) override { return put(Json(value)); }
+  bool string(string_t& value) override { return put(Json(std::move(value))); }
+  bool binary(binary_t& value) override { return put(Json::binary(std::move(value))); }
+  bool start_object(std::size_t) override { return open(Json::object()); }
+  bool start_array(std::size_t) override { return open(Json::array()); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+
+  bool key(string_t& key) override {
+    Level& level = open_.back();
+    level.key = key;
+    if (!level.keys.insert(key).second) {
+      throw JsonError(source_ + ": duplicate key '" + place() + "'");
+    }
+    return true;
+  }
+
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) override {
+    if (const auto* syntax = dynamic_cast<const Json::parse_error*>(&e)) {
+      throw JsonError(source_ + ":" + lineColumn(text_, syntax->byte) + ": " + message(e.what()));
+    }
+    throw JsonError(source_ + ": " + message(e.what()));  // number overflow ("1e999")
+  }
+
+ private:
+  /// An open object or array, to name a key's place ("configurations.rio.status").
+  struct Level {
+    Json* value = nullptr;
+    std::set<std::string> keys;
+    std::string key;   // object: the current member
+    size_t index = 0;  // array: the elements so far, the current one included
+  };
+
+  std::string place() const {
+    std::string out;
+    for (const Level& l : open_) {
+      if (l.value->is_object()) {
+        out += (out.empty() ? "" : ".") + l.key;
+      } else {
+        out += "[" + std::to_string(l.index - 1) + "]";  // the element being read
+      }
+    }
+    return out;
+  }
+
+  // Adds a value to the open object or array (or as the document) and returns where it is. A
+  // pointer stays valid while it is open: only the innermost open value grows.
+  Json* add(Json value) {
+    if (open_.empty()) {
+      root_ = std::move(value);
+      return &root_;
+    }
+    Level& level = open_.back();
+    if (level.value->is_object()) {
+      auto& members = static_cast<std::vector<std::pair<const std::string, Json>>&>(
+          level.value->get_ref<Json::object_t&>());
+      members.emplace_back(level.key, std::move(value));
+      return &members.back().second;
+    }
+    ++level.index;
+    auto& items = level.value->get_ref<Json::array_t&>();
+    items.push_back(std::move(value));
+    return &items.back();
+  }
+
+  bool put(Json value) {
+    add(std::move(value));
+    return true;
+  }
+
+  bool open(Json value) {
+    if (open_.size() >= static_cast<size_t>(kMaxJsonDepth)) {
+      throw JsonError(source_ + ": nesting deeper than " + std::to_string(kMaxJsonDepth) +
+                      " levels");
+    }
+    Json* at = add(std::move(value));
+    open_.push_back(Level{at, {}, {}, 0});
+    return true;
+  }
+
+  bool close() {
+    open_.pop_back();
+    return true;
+  }
+
+  const std::string& text_;
+  const std::string& source_;
+  Json root_;
+  std::vector<Level> open_;
+};
+
 }  // namespace
 
 Json parseJson(const std::string& text, const std::string& source) {
-  std::vector<Level> open;
-  const auto element_done = [&] {
-    if (!open.empty() && !open.back().object) ++open.back().index;
-  };
-  const Json::parser_callback_t check = [&](int depth, Json::parse_event_t event, Json& parsed) {
-    switch (event) {
-      case Json::parse_event_t::object_start:
-      case Json::parse_event_t::array_start:
-        if (depth >= kMaxJsonDepth) {
-          throw JsonError(source + ": nesting deeper than " + std::to_string(kMaxJsonDepth) +
-                          " levels");
-        }
-        open.push_back(Level{event == Json::parse_event_t::object_start, {}, {}, 0});
-        break;
-      case Json::parse_event_t::key: {
-        Level& level = open.back();
-        level.key = parsed.get<std::string>();
-        if (!level.keys.insert(level.key).second) {
-          throw JsonError(source + ": duplicate key '" + placeOf(open) + "'");
-        }
-        break;
-      }
-      case Json::parse_event_t::object_end:
-      case Json::parse_event_t::array_end:
-        open.pop_back();
-        element_done();
-        break;
-      case Json::parse_event_t::value:
-        element_done();
-        break;
-    }
-    return true;
-  };
-  try {
-    return Json::parse(text, check);
-  } catch (const Json::parse_error& e) {  // syntax errors
-    throw JsonError(source + ":" + lineColumn(text, e.byte) + ": " + message(e.what()));
-  } catch (const Json::exception& e) {  // number overflow ("1e999")
-    throw JsonError(source + ": " + message(e.what()));
-  }
+  Builder builder(text, source);
+  Json::sax_parse(text, &builder);
+  return builder.take();
 }
 
 }  // namespace rvio::eval

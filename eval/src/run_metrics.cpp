@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rvio/core/file_read.h"
 #include "rvio/eval/ape.h"
 #include "rvio/eval/drift.h"
 #include "rvio/eval/rpe.h"
@@ -304,11 +305,7 @@ void writeRunMetrics(const std::string& path, const RunMetrics& metrics) {
 }
 
 RunMetrics readRunMetrics(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return runMetricsFromJson(parseJson(text.str(), path), path);
+  return runMetricsFromJson(parseJson(readFile(path, kJsonFile), path), path);
 }
 
 }  // namespace rvio::eval

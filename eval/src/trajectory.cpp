@@ -3,10 +3,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "rvio/core/file_read.h"
 
 namespace rvio::eval {
 
@@ -46,11 +47,17 @@ bool parseNumber(const std::string& token, double& value) {
   return r.ec == std::errc() && r.ptr == end;
 }
 
+// int64 nanoseconds reach 9.22e9 s; the stamps of every clock in use are far inside.
+constexpr double kMaxStampS = 9e9;
+
 }  // namespace
 
 Trajectory readTum(const std::string& path, NonFiniteValues non_finite) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot be opened");
+  return parseTum(readFile(path, kTrajectoryFile), path, non_finite);
+}
+
+Trajectory parseTum(const std::string& text, const std::string& path, NonFiniteValues non_finite) {
+  std::istringstream in(text);
   Trajectory out;
   std::string line;
   int line_no = 0;
@@ -80,6 +87,10 @@ Trajectory readTum(const std::string& path, NonFiniteValues non_finite) {
         }
         all_finite = false;
       }
+    }
+    if (std::abs(v[0]) > kMaxStampS) {
+      throw std::runtime_error(where() + "timestamp " + tokens[0] + " s is out of range (at most " +
+                               "9e9 s from 0: int64 nanoseconds)");
     }
     StampedPose p;
     p.t_ns = secondsToNs(v[0]);

@@ -1,10 +1,26 @@
 #include "rvio/config/yaml_config.h"
 
+#include <yaml-cpp/eventhandler.h>
+
+#include <algorithm>
+#include <cctype>
 #include <cmath>
-#include <fstream>
 #include <limits>
+#include <map>
+
+#include "rvio/core/file_read.h"
 
 namespace rvio::config {
+
+// Beyond YAML itself, a settings file has one document, each key once per map, no anchors or
+// aliases, scalar keys only and at most kMaxYamlDepth levels of nesting (docs/fuzzing.md). A file
+// is read bounded: a regular file within kSettingsFile's size (rvio/core/file_read.h).
+namespace {
+/// ConfigError::what() lists this many issues, then "... and N more problems" (issues() has all).
+constexpr size_t kMaxIssuesShown = 20;
+/// Maps and lists nest at most this deep in a settings file.
+constexpr size_t kMaxYamlDepth = 64;
+}  // namespace
 
 std::string Issue::str() const {
   std::ostringstream s;
@@ -19,9 +35,14 @@ std::string Issue::str() const {
 namespace {
 std::string joinIssues(const std::vector<Issue>& issues) {
   std::ostringstream s;
-  for (size_t i = 0; i < issues.size(); ++i) {
+  const size_t shown = std::min(issues.size(), kMaxIssuesShown);
+  for (size_t i = 0; i < shown; ++i) {
     if (i) s << "\n";
     s << issues[i].str();
+  }
+  if (issues.size() > shown) {
+    s << "\n... and " << issues.size() - shown << " more problem"
+      << (issues.size() - shown == 1 ? "" : "s") << " in " << issues[0].file;
   }
   return s.str();
 }
@@ -55,12 +76,175 @@ void Diagnostics::throwIfAny() const {
 }
 
 namespace {
+
+/// Raised inside the first pass to stop at a nesting too deep (before yaml-cpp's recursion).
+struct TooDeep {
+  YAML::Mark mark;
+};
+
+/// The first pass over the events of the text: what YAML allows and a settings file must not
+/// have. Duplicate keys (yaml-cpp keeps the first silently), anchors and aliases (a few lines can
+/// expand to gigabytes: "billion laughs"), keys that are not scalars, nesting deeper than
+/// kMaxYamlDepth (yaml-cpp recurses once per level).
+class StrictnessCheck : public YAML::EventHandler {
+ public:
+  explicit StrictnessCheck(Diagnostics& diag) : diag_(diag) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    node(mark, anchor, true, "");
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    node(mark, YAML::NullAnchor, false, "");
+    anchorIssue(mark, "an alias (*name)");
+  }
+  void OnScalar(const YAML::Mark& mark,
+                const std::string&,
+                YAML::anchor_t anchor,
+                const std::string& value) override {
+    node(mark, anchor, true, value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark,
+                       const std::string&,
+                       YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    node(mark, anchor, false, "");
+    open(mark, false);
+  }
+  void OnSequenceEnd() override { open_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark,
+                  const std::string&,
+                  YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    node(mark, anchor, false, "");
+    open(mark, true);
+  }
+  void OnMapEnd() override { open_.pop_back(); }
+
+ private:
+  struct Level {
+    bool map = false;
+    size_t nodes = 0;                      // map: keys and values alternate; list: the index
+    std::map<std::string, int> key_lines;  // map: each key and the line it first appears on
+    std::string key;                       // map: the current key
+  };
+
+  std::string path() const {
+    std::string out;
+    for (const Level& l : open_) {
+      if (l.map) {
+        out += (out.empty() ? "" : ".") + l.key;
+      } else if (l.nodes > 0) {
+        out += "[" + std::to_string(l.nodes - 1) + "]";
+      }
+    }
+    return out;
+  }
+
+  void anchorIssue(const YAML::Mark& mark, const char* what) {
+    diag_.addAt(mark.line + 1,
+                mark.column + 1,
+                path(),
+                std::string("uses ") + what +
+                    ": anchors (&name) and aliases (*name) are not allowed in a settings file "
+                    "(write the values out)");
+  }
+
+  // Every node: as a map's key, checks it is a scalar and not there already.
+  void node(const YAML::Mark& mark, YAML::anchor_t anchor, bool scalar, const std::string& value) {
+    if (!open_.empty()) {
+      Level& level = open_.back();
+      const bool is_key = level.map && level.nodes % 2 == 0;
+      ++level.nodes;
+      if (is_key) {
+        level.key = scalar ? value : "?";
+        if (!scalar) {
+          diag_.addAt(mark.line + 1,
+                      mark.column + 1,
+                      path(),
+                      "a key must be a plain name, not a list or a map");
+        } else if (!level.key_lines.emplace(value, mark.line + 1).second) {
+          diag_.addAt(mark.line + 1,
+                      mark.column + 1,
+                      path(),
+                      "appears twice in the same map (first on line " +
+                          std::to_string(level.key_lines[value]) + "): give each key once");
+        }
+      }
+    }
+    if (anchor != YAML::NullAnchor) anchorIssue(mark, "an anchor (&name)");
+  }
+
+  void open(const YAML::Mark& mark, bool map) {
+    if (open_.size() >= kMaxYamlDepth) throw TooDeep{mark};
+    open_.push_back(Level{map, 0, {}, {}});
+  }
+
+  Diagnostics& diag_;
+  std::vector<Level> open_;
+};
+
+/// yaml-cpp's message with a lower-case start, for "is not valid YAML: ...".
+std::string yamlMessage(std::string msg) {
+  if (!msg.empty()) msg[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(msg[0])));
+  return msg;
+}
+
+void addParseError(Diagnostics& diag, const YAML::Mark& mark, const std::string& msg) {
+  if (mark.line >= 0) {
+    diag.addAt(mark.line + 1, mark.column + 1, "", "is not valid YAML: " + yamlMessage(msg));
+  } else {
+    diag.add("", "is not valid YAML: " + yamlMessage(msg));
+  }
+}
+
+/// The strictness pass (one document, see StrictnessCheck); false if it found a problem.
+bool checkStrict(const std::string& text, Diagnostics& diag) {
+  const size_t before = diag.issues().size();
+  std::istringstream in(text);
+  try {
+    YAML::Parser parser(in);
+    StrictnessCheck check(diag);
+    if (parser.HandleNextDocument(check)) {
+      struct SecondDocument : StrictnessCheck {
+        using StrictnessCheck::StrictnessCheck;
+        void OnDocumentStart(const YAML::Mark& mark) override {
+          if (!seen) start = mark;
+          seen = true;
+        }
+        bool seen = false;
+        YAML::Mark start;
+      };
+      Diagnostics ignored(diag.file());
+      SecondDocument second(ignored);
+      if (parser.HandleNextDocument(second) && second.seen) {
+        diag.addAt(second.start.line + 1,
+                   second.start.column + 1,
+                   "",
+                   "a second YAML document starts here: a settings file holds one document "
+                   "(remove the '---' line and what follows, or merge the two)");
+      }
+    }
+  } catch (const TooDeep& e) {
+    diag.addAt(e.mark.line + 1,
+               e.mark.column + 1,
+               "",
+               "nests maps and lists deeper than " + std::to_string(kMaxYamlDepth) +
+                   " levels, the most a settings file may have");
+  } catch (const YAML::Exception& e) {
+    addParseError(diag, e.mark, e.msg);
+  }
+  return diag.issues().size() == before;
+}
+
 YAML::Node parseChecked(const std::string& text, Diagnostics& diag) {
+  if (!checkStrict(text, diag)) return YAML::Node();
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    diag.addAt(e.mark.line + 1, e.mark.column + 1, "", "is not valid YAML: " + e.msg);
+    addParseError(diag, e.mark, e.msg);
     return YAML::Node();
   }
   if (!root.IsDefined() || root.IsNull()) {
@@ -76,14 +260,14 @@ YAML::Node parseChecked(const std::string& text, Diagnostics& diag) {
 }  // namespace
 
 YAML::Node loadYamlFile(const std::string& path, Diagnostics& diag) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diag.add("", "cannot be opened (missing file or no permission)");
+  std::string text;
+  try {
+    text = readFile(path, kSettingsFile);
+  } catch (const FileReadError& e) {
+    diag.add("", e.problem());
     return YAML::Node();
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseChecked(text.str(), diag);
+  return parseChecked(text, diag);
 }
 
 YAML::Node parseYamlString(const std::string& text, Diagnostics& diag) {

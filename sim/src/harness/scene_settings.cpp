@@ -3,9 +3,8 @@
 // A scene file is an MJCF document whose <asset> and <worldbody> children are taken as they are,
 // under the scenes contract (static geoms in the worldbody, reflectivity in user="...").
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "rvio/core/file_read.h"
 #include "scenario_sections.h"
 
 namespace rvio::sim {
@@ -22,15 +21,14 @@ bool innerText(const std::string& xml, const std::string& tag, std::string& out)
   return true;
 }
 
+// Bounded (rvio/core/file_read.h): a directory or a device such as /dev/zero is named, not read.
 std::string readSceneFile(const std::string& path, std::string* problem) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *problem = "cannot open scene file '" + path + "' (missing file or no permission)";
+  try {
+    return readFile(path, kSettingsFile);
+  } catch (const FileReadError& e) {
+    *problem = "scene file '" + path + "' " + e.problem();
     return "";
   }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 }  // namespace
 

@@ -4,17 +4,12 @@
 #include <sstream>
 
 #include "dataset_csv.h"
+#include "png_format.h"
 #include "rvio/config/yaml_config.h"
 #include "rvio/sensors/radar/radar_io.h"
 
 namespace rvio::sim::dataset {
 namespace {
-
-YAML::Node loadOrThrow(const std::string& path, config::Diagnostics& diag) {
-  YAML::Node root = config::loadYamlFile(path, diag);
-  if (!diag.ok()) throw DatasetError(config::ConfigError(diag.issues()).what());
-  return root;
-}
 
 void throwIfAny(const config::Diagnostics& diag) {
   if (!diag.ok()) throw DatasetError(config::ConfigError(diag.issues()).what());
@@ -34,6 +29,7 @@ bool readTransform(config::MapReader& r, const std::string& key, SensorExtrinsic
     for (int j = 0; ok && j < 4; ++j) {
       try {
         T(i, j) = n[i][j].as<double>();
+        ok = std::isfinite(T(i, j));
       } catch (const YAML::Exception&) {
         ok = false;
       }
@@ -137,16 +133,21 @@ std::string infoYaml(const DatasetInfo& info) {
   return o.str();
 }
 
-void readCamchain(const std::string& path, PinholeIntrinsics& k, SensorExtrinsics& T_BC) {
-  config::Diagnostics diag(path);
-  const YAML::Node root = loadOrThrow(path, diag);
+namespace {
+
+void camchainFrom(const YAML::Node& root,
+                  config::Diagnostics& diag,
+                  PinholeIntrinsics& k,
+                  SensorExtrinsics& T_BC) {
+  throwIfAny(diag);  // the file itself: missing, not a file, not YAML
   config::MapReader top(root, "", diag);
   config::MapReader cam = top.map("cam0", true);
   std::string model;
   cam.required("camera_model", model, config::oneOf({"pinhole"}));
   std::vector<double> intrinsics, distortion, resolution;
-  if (cam.required("intrinsics", intrinsics) && intrinsics.size() != 4) {
-    cam.fail("intrinsics", "expected [fu, fv, pu, pv]");
+  if (cam.required("intrinsics", intrinsics) &&
+      (intrinsics.size() != 4 || !(intrinsics[0] > 0) || !(intrinsics[1] > 0))) {
+    cam.fail("intrinsics", "expected [fu, fv, pu, pv] with focal lengths fu, fv > 0");
   }
   cam.optional("distortion_model", model, config::oneOf({"radtan", "none"}));
   if (cam.optional("distortion_coeffs", distortion)) {
@@ -154,11 +155,15 @@ void readCamchain(const std::string& path, PinholeIntrinsics& k, SensorExtrinsic
       if (d != 0.0) cam.fail("distortion_coeffs", "must be zero (undistorted images only)");
     }
   }
+  // range first: a double outside int's range cannot be converted (undefined behaviour)
+  const auto whole_pixels = [](double x) {
+    return x >= 1 && x <= kMaxImageSide && x == std::floor(x);
+  };
   if (cam.required("resolution", resolution) &&
-      (resolution.size() != 2 || resolution[0] < 1 || resolution[1] < 1 ||
-       resolution[0] != static_cast<int>(resolution[0]) ||
-       resolution[1] != static_cast<int>(resolution[1]))) {
-    cam.fail("resolution", "expected [width, height] in whole pixels");
+      (resolution.size() != 2 || !whole_pixels(resolution[0]) || !whole_pixels(resolution[1]))) {
+    cam.fail("resolution",
+             "expected [width, height] in whole pixels, each in [1, " +
+                 std::to_string(kMaxImageSide) + "]");
   }
   readTransform(cam, "T_cam_imu", T_BC);
   double timeshift = 0.0;
@@ -178,9 +183,8 @@ void readCamchain(const std::string& path, PinholeIntrinsics& k, SensorExtrinsic
   k.height = static_cast<int>(resolution[1]);
 }
 
-void readImuYaml(const std::string& path, ImuCalibration& imu) {
-  config::Diagnostics diag(path);
-  const YAML::Node root = loadOrThrow(path, diag);
+void imuYamlFrom(const YAML::Node& root, config::Diagnostics& diag, ImuCalibration& imu) {
+  throwIfAny(diag);  // the file itself: missing, not a file, not YAML
   config::MapReader top(root, "", diag);
   config::MapReader r = top.map("imu0", true);
   r.required("accelerometer_noise_density", imu.accelerometer_noise_density, config::positive());
@@ -197,9 +201,11 @@ void readImuYaml(const std::string& path, ImuCalibration& imu) {
   throwIfAny(diag);
 }
 
-void readRadarYaml(const std::string& path, sensors::RadarParams& params, SensorExtrinsics& T_BR) {
-  config::Diagnostics diag(path);
-  const YAML::Node root = loadOrThrow(path, diag);
+void radarYamlFrom(const YAML::Node& root,
+                   config::Diagnostics& diag,
+                   sensors::RadarParams& params,
+                   SensorExtrinsics& T_BR) {
+  throwIfAny(diag);  // the file itself: missing, not a file, not YAML
   config::MapReader top(root, "", diag);
   std::string name;
   top.optional("name", name);
@@ -221,9 +227,8 @@ void readRadarYaml(const std::string& path, sensors::RadarParams& params, Sensor
   T_BR.q_BS = Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
 }
 
-void readInfoYaml(const std::string& path, DatasetInfo& info) {
-  config::Diagnostics diag(path);
-  const YAML::Node root = loadOrThrow(path, diag);
+void infoYamlFrom(const YAML::Node& root, config::Diagnostics& diag, DatasetInfo& info) {
+  throwIfAny(diag);  // the file itself: missing, not a file, not YAML
   config::MapReader r(root, "", diag);
   r.optional("name", info.name);
   r.optional("seed", info.seed);
@@ -237,6 +242,54 @@ void readInfoYaml(const std::string& path, DatasetInfo& info) {
   readFaultSettings(faults, info.faults);
   r.finish();
   throwIfAny(diag);
+}
+
+}  // namespace
+
+void readCamchain(const std::string& path, PinholeIntrinsics& k, SensorExtrinsics& T_BC) {
+  config::Diagnostics diag(path);
+  camchainFrom(config::loadYamlFile(path, diag), diag, k, T_BC);
+}
+
+void parseCamchain(const std::string& text,
+                   const std::string& label,
+                   PinholeIntrinsics& k,
+                   SensorExtrinsics& T_BC) {
+  config::Diagnostics diag(label);
+  camchainFrom(config::parseYamlString(text, diag), diag, k, T_BC);
+}
+
+void readImuYaml(const std::string& path, ImuCalibration& imu) {
+  config::Diagnostics diag(path);
+  imuYamlFrom(config::loadYamlFile(path, diag), diag, imu);
+}
+
+void parseImuYaml(const std::string& text, const std::string& label, ImuCalibration& imu) {
+  config::Diagnostics diag(label);
+  imuYamlFrom(config::parseYamlString(text, diag), diag, imu);
+}
+
+void readRadarYaml(const std::string& path, sensors::RadarParams& params, SensorExtrinsics& T_BR) {
+  config::Diagnostics diag(path);
+  radarYamlFrom(config::loadYamlFile(path, diag), diag, params, T_BR);
+}
+
+void parseRadarYaml(const std::string& text,
+                    const std::string& label,
+                    sensors::RadarParams& params,
+                    SensorExtrinsics& T_BR) {
+  config::Diagnostics diag(label);
+  radarYamlFrom(config::parseYamlString(text, diag), diag, params, T_BR);
+}
+
+void readInfoYaml(const std::string& path, DatasetInfo& info) {
+  config::Diagnostics diag(path);
+  infoYamlFrom(config::loadYamlFile(path, diag), diag, info);
+}
+
+void parseInfoYaml(const std::string& text, const std::string& label, DatasetInfo& info) {
+  config::Diagnostics diag(label);
+  infoYamlFrom(config::parseYamlString(text, diag), diag, info);
 }
 
 }  // namespace rvio::sim::dataset

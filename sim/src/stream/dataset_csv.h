@@ -32,9 +32,29 @@ struct CsvRow {
 };
 
 /// Reads `dir/relative`: a first line starting with '#' (the header), then rows of exactly
-/// `columns` comma-separated fields. Throws DatasetError "relative:line: ..." on a missing file,
-/// a missing header, an empty row or a wrong field count.
+/// `columns` comma-separated fields. Throws DatasetError "relative:line: ..." on a missing file
+/// (or a directory, a device, one over kDatasetCsvFile's size), a missing header, an empty row or
+/// a wrong field count.
 std::vector<CsvRow> readCsv(const std::string& dir, const std::string& relative, size_t columns);
+/// The same for the text of a CSV file; `relative` names it in messages.
+std::vector<CsvRow> parseCsv(const std::string& text, const std::string& relative, size_t columns);
+
+/// The rows of each CSV file as messages, checked (stamps increasing, finite numbers, unit
+/// quaternions); throw DatasetError naming the file and line.
+inline constexpr const char* kImuCsv = "imu0/data.csv";
+inline constexpr const char* kCamCsv = "cam0/data.csv";
+inline constexpr const char* kRadarCsv = "radar0/data.csv";
+inline constexpr const char* kTruthCsv = "state_groundtruth_estimate0/data.csv";
+std::vector<ImuSample> imuFromCsv(const std::vector<CsvRow>& rows);
+std::vector<GroundTruthState> truthFromCsv(const std::vector<CsvRow>& rows);
+std::vector<RadarScan> radarFromCsv(const std::vector<CsvRow>& rows, TimeNs chirp_ns);
+/// cam0/data.csv: a stamp and a file name inside cam0/data/ per row.
+struct ImageRow {
+  TimeNs t_ns = 0;
+  std::string name;
+  int line = 0;
+};
+std::vector<ImageRow> imagesFromCsv(const std::vector<CsvRow>& rows);
 
 /// Field parsers; throw DatasetError "file:line: column 'name' ..." on anything but a finite number.
 TimeNs parseStamp(const std::string& file, const CsvRow& row, size_t column);
@@ -53,9 +73,20 @@ void readCamchain(const std::string& path, PinholeIntrinsics& k, SensorExtrinsic
 void readImuYaml(const std::string& path, ImuCalibration& imu);
 void readRadarYaml(const std::string& path, sensors::RadarParams& params, SensorExtrinsics& T_BR);
 void readInfoYaml(const std::string& path, DatasetInfo& info);
+/// The same from the text of each file; `label` names it in messages.
+void parseCamchain(const std::string& text,
+                   const std::string& label,
+                   PinholeIntrinsics& k,
+                   SensorExtrinsics& T_BC);
+void parseImuYaml(const std::string& text, const std::string& label, ImuCalibration& imu);
+void parseRadarYaml(const std::string& text,
+                    const std::string& label,
+                    sensors::RadarParams& params,
+                    SensorExtrinsics& T_BR);
+void parseInfoYaml(const std::string& text, const std::string& label, DatasetInfo& info);
 
 /// Width and height from a PNG's IHDR; throws DatasetError (naming `where`) unless the file is an
-/// 8-bit grayscale PNG.
+/// 8-bit grayscale PNG (a regular file within kImageFile's size).
 void pngSize(const std::string& path, const std::string& where, int& width, int& height);
 
 }  // namespace rvio::sim::dataset

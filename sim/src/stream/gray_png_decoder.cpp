@@ -6,6 +6,8 @@
 #include <emmintrin.h>
 #endif
 
+#include <algorithm>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +16,7 @@
 #include <stdexcept>
 
 #include "png_format.h"
+#include "rvio/core/file_read.h"
 
 namespace rvio::sim::dataset {
 namespace {
@@ -94,6 +97,8 @@ GrayPngDecoder::GrayPngDecoder() : inflater_(libdeflate_alloc_decompressor()) {
 GrayPngDecoder::~GrayPngDecoder() { libdeflate_free_decompressor(inflater_); }
 
 cv::Mat GrayPngDecoder::read(const std::string& path, std::string& why) {
+  why = fileProblem(path, kImageFile);
+  if (!why.empty()) return {};
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) {
     why = "cannot be opened";
@@ -104,6 +109,10 @@ cv::Mat GrayPngDecoder::read(const std::string& path, std::string& why) {
   size_t size = 0;
   for (size_t n; (n = std::fread(file_.data() + size, 1, file_.size() - size, f.get())) > 0;) {
     size += n;
+    if (size > kImageFile.max_bytes) {
+      why = "grew past the limit of an image file while it was read";
+      return {};
+    }
     if (size == file_.size()) file_.resize(2 * size);
   }
   if (std::ferror(f.get())) {
@@ -133,13 +142,24 @@ cv::Mat GrayPngDecoder::decode(const uint8_t* png, size_t size, std::string& why
       why = "cannot be decoded: truncated (chunk at byte " + std::to_string(at) + ")";
       return {};
     }
+#ifndef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION  // the fuzz build: mutations reach the rest
     if (libdeflate_crc32(0, type, length + 4) != readBe32(data + length)) {
       why = "cannot be decoded: corrupt chunk (CRC mismatch at byte " + std::to_string(at) + ")";
       return {};
     }
+#endif
     if (!header) {
       if (std::memcmp(type, "IHDR", 4) != 0 || length != 13) {
         why = "cannot be decoded: no IHDR chunk first";
+        return {};
+      }
+      width = static_cast<int>(std::min<uint32_t>(readBe32(data), INT32_MAX));
+      height = static_cast<int>(std::min<uint32_t>(readBe32(data + 4), INT32_MAX));
+      if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide ||
+          int64_t{width} * height > kMaxImagePixels) {
+        why = "has an unsupported size " + std::to_string(width) + "x" + std::to_string(height) +
+              " (at most " + std::to_string(kMaxImageSide) + " per side and " +
+              std::to_string(kMaxImagePixels >> 20) + " Mpx)";
         return {};
       }
       // bit depth 8, colour type 0 (gray), compression 0, filter 0, interlace 0; else OpenCV
@@ -150,12 +170,6 @@ cv::Mat GrayPngDecoder::decode(const uint8_t* png, size_t size, std::string& why
         if (image.empty()) why = "cannot be decoded";
         return image;
       }
-      width = static_cast<int>(readBe32(data));
-      height = static_cast<int>(readBe32(data + 4));
-      if (width <= 0 || height <= 0 || width > (1 << 15) || height > (1 << 15)) {
-        why = "has an unsupported size " + std::to_string(width) + "x" + std::to_string(height);
-        return {};
-      }
       header = true;
     } else if (std::memcmp(type, "IDAT", 4) == 0) {
       idat_.insert(idat_.end(), data, data + length);
@@ -165,6 +179,13 @@ cv::Mat GrayPngDecoder::decode(const uint8_t* png, size_t size, std::string& why
     at += 12 + size_t{length};
   }
   const size_t stride = static_cast<size_t>(width) + 1;  // filter type byte + pixels
+  // Deflate expands at most 1032:1, so a header asking for more than that of its compressed data
+  // is refused before the buffer is sized from it (a small file must not allocate gigabytes).
+  if (stride * static_cast<size_t>(height) > 1032 * idat_.size() + 1024) {
+    why = "cannot be decoded: image data too short for " + std::to_string(width) + "x" +
+          std::to_string(height) + " pixels";
+    return {};
+  }
   raw_.resize(stride * static_cast<size_t>(height));
   if (libdeflate_zlib_decompress(inflater_, idat_.data(), idat_.size(), raw_.data(), raw_.size(),
                                  nullptr) != LIBDEFLATE_SUCCESS) {

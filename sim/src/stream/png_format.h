@@ -6,6 +6,11 @@
 
 namespace rvio::sim::dataset {
 
+/// The widest and tallest image a dataset may hold (camchain resolution, PNG header).
+inline constexpr int kMaxImageSide = 1 << 15;
+/// The most pixels of one image: 64 Mpx (8192 x 8192), 64 MiB decoded.
+inline constexpr int64_t kMaxImagePixels = int64_t{1} << 26;
+
 inline constexpr uint8_t kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
 inline uint32_t readBe32(const uint8_t* p) {

@@ -75,5 +75,6 @@ TEST(YamlConfig, MissingFileIsAnIssue) {
   const YAML::Node root = loadYamlFile("/nonexistent/x.yaml", diag);
   EXPECT_FALSE(root.IsDefined() && root.IsMap());
   ASSERT_EQ(diag.issues().size(), 1u);
-  EXPECT_NE(diag.issues()[0].str().find("cannot be opened"), std::string::npos);
+  EXPECT_NE(diag.issues()[0].str().find("/nonexistent/x.yaml: does not exist"), std::string::npos)
+      << diag.issues()[0].str();
 }

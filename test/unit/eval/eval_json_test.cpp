@@ -3,7 +3,9 @@
 // bad input: malformed, wrong types, truncated, duplicate keys, nesting too deep.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -224,6 +226,39 @@ TEST(JsonIo, DeepNestingIsRefusedNotACrash) {
     ADD_FAILURE() << "accepted";
   } catch (const JsonError& e) {
     EXPECT_EQ(std::string(e.what()), path + ": nesting deeper than 200 levels");
+  }
+}
+
+TEST(JsonIo, ManyKeysParseInLinearTime) {
+  // 200 000 keys in one object: about 0.2 s (Release); ordered_json's own insertion, which looks
+  // every key up among those before it, took 9 s for 100 000 (docs/results/2026-12-24-fuzzing.md)
+  std::string text = "{";
+  for (int k = 0; k < 200000; ++k) text += (k ? ",\"k" : "\"k") + std::to_string(k) + "\": 1";
+  text += "}";
+  const auto start = std::chrono::steady_clock::now();
+  const Json j = parseJson(text, "t.json");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(j.size(), 200000u);
+  EXPECT_EQ(j.begin().key(), "k0");  // order kept
+  EXPECT_EQ((--j.end()).key(), "k199999");
+  EXPECT_LT(seconds, 5.0);
+  EXPECT_EQ(parseError(text.substr(0, text.size() - 1) + ",\"k7\": 2}"),
+            "t.json: duplicate key 'k7'");
+}
+
+TEST(RunMetricsJson, ADirectoryOrADeviceIsNamedNotRead) {
+  const std::string dir = kTmp + "/a_dir_metrics.json";
+  std::filesystem::create_directories(dir);
+  for (const auto& [path, problem] :
+       {std::pair<std::string, std::string>{dir, "is a directory, not a file"},
+        {"/dev/zero", "is not a regular file (a device, FIFO or socket)"}}) {
+    try {
+      readRunMetrics(path);
+      ADD_FAILURE() << "accepted " << path;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), path + ": " + problem);
+    }
   }
 }
 

@@ -1,10 +1,11 @@
 // Tests for eval/src/trajectory.cpp: the TUM file format, its round trip and its errors.
+#include "rvio/eval/trajectory.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
-
-#include "rvio/eval/trajectory.h"
 
 using namespace rvio::eval;
 
@@ -76,4 +77,42 @@ TEST(Tum, NonFinitePosesCanBeAcceptedForClassification) {
   const Trajectory t = readTum(path, NonFiniteValues::kAccept);
   ASSERT_EQ(t.size(), 2u);
   EXPECT_TRUE(std::isnan(t[1].p_IB_I.x()));
+}
+
+TEST(Tum, ADirectoryOrADeviceIsNamedNotRead) {
+  const std::string dir = std::string(RVIO_TEST_TMP_DIR) + "/a_dir.tum";
+  std::filesystem::create_directories(dir);
+  for (const auto& [path, problem] :
+       {std::pair<std::string, std::string>{dir, "is a directory, not a file"},
+        {"/dev/zero", "is not a regular file (a device, FIFO or socket)"},
+        {dir + "/missing.tum", "does not exist"}}) {
+    try {
+      readTum(path);
+      ADD_FAILURE() << "accepted " << path;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), path + ": " + problem);
+    }
+  }
+}
+
+TEST(Tum, StampOutsideTheNanosecondRangeIsRefused) {
+  EXPECT_EQ(tumError("far.tum", "1e300 0 0 0 0 0 0 1\n"),
+            "far.tum:1: timestamp 1e300 s is out of range (at most 9e9 s from 0: int64 "
+            "nanoseconds)");
+  EXPECT_EQ(tumError("far_neg.tum", "-9.1e9 0 0 0 0 0 0 1\n"),
+            "far_neg.tum:1: timestamp -9.1e9 s is out of range (at most 9e9 s from 0: int64 "
+            "nanoseconds)");
+  EXPECT_EQ(tumError("near.tum", "-8.9e9 0 0 0 0 0 0 1\n8.9e9 0 0 0 0 0 0 1\n"), "accepted");
+}
+
+TEST(Tum, ParsesTextNamedBySource) {
+  const Trajectory t = parseTum("# t x y z qx qy qz qw\n1.5 1 2 3 0 0 0 1\n", "text.tum");
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].t_ns, 1'500'000'000);
+  try {
+    parseTum("1 2 3\n", "text.tum");
+    ADD_FAILURE() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("text.tum:1: expected 8 numbers", 0), 0u) << e.what();
+  }
 }

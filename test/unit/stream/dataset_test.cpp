@@ -124,8 +124,10 @@ TEST(Dataset, MissingFolderAndFiles) {
               "imu0/data.csv: missing");
   expectError("no_camchain", [](const std::string& d) { fs::remove(d + "/cam0/camchain.yaml"); },
               "cam0/camchain.yaml: missing");
-  expectError("no_png", [](const std::string& d) { fs::remove(d + "/cam0/data/50000000.png"); },
-              "cam0/data.csv:3: image .*50000000.png is missing");
+  expectError(
+      "no_png",
+      [](const std::string& d) { fs::remove(d + "/cam0/data/50000000.png"); },
+      "cam0/data.csv:3: image .*50000000.png does not exist");
   expectError("no_cam_csv", [](const std::string& d) { fs::remove(d + "/cam0/data.csv"); },
               "cam0/data.csv: missing");
   expectError("no_radar_yaml", [](const std::string& d) { fs::remove(d + "/radar0/radar.yaml"); },
@@ -186,6 +188,56 @@ TEST(Dataset, MalformedRows) {
   expectError("radar_mixed_empty", [](const std::string& d) {
     std::ofstream(d + "/radar0/data.csv", std::ios::app) << "90000000,,,,,\n90000000,1,0,0,0,9\n";
   }, "radar0/data.csv:\\d+: a scan without points");
+}
+
+// Each file of the layout read bounded (rvio/core/file_read.h): a directory or a device in its
+// place is named, never read without end.
+TEST(Dataset, FilesThatAreNotFilesAreNamed) {
+  const auto replace_by_dir = [](const std::string& file) {
+    return [file](const std::string& d) {
+      fs::remove(d + "/" + file);
+      fs::create_directory(d + "/" + file);
+    };
+  };
+  const auto replace_by_zero = [](const std::string& file) {
+    return [file](const std::string& d) {
+      fs::remove(d + "/" + file);
+      fs::create_symlink("/dev/zero", d + "/" + file);
+    };
+  };
+  expectError("imu_csv_dir",
+              replace_by_dir("imu0/data.csv"),
+              "^imu0/data.csv: is a directory, not a file \\(");
+  expectError("radar_csv_zero",
+              replace_by_zero("radar0/data.csv"),
+              "^radar0/data.csv: is not a regular file \\(a device, FIFO or socket\\)");
+  expectError("info_zero",
+              replace_by_zero("dataset.yaml"),
+              "dataset.yaml: is not a regular file \\(a device, FIFO or socket\\)$");
+  expectError("camchain_dir",
+              replace_by_dir("cam0/camchain.yaml"),
+              "cam0/camchain.yaml: is a directory, not a file$");
+  expectError("png_dir",
+              replace_by_dir("cam0/data/0.png"),
+              "^cam0/data.csv:2: image .*0.png is a directory, not a file$");
+}
+
+TEST(Dataset, ResolutionOutOfRangeIsAnErrorNotAConversion) {
+  int case_no = 0;
+  for (const char* resolution : {"[1e300, 12]", "[16, 40000]", "[16.5, 12]", "[0, 12]"}) {
+    expectError(
+        "resolution_" + std::to_string(case_no++),
+        [resolution](const std::string& d) {
+          std::ifstream in(d + "/cam0/camchain.yaml");
+          std::string text((std::istreambuf_iterator<char>(in)), {});
+          text = std::regex_replace(text,
+                                    std::regex("resolution: \\[16, 12\\]"),
+                                    std::string("resolution: ") + resolution);
+          std::ofstream(d + "/cam0/camchain.yaml") << text;
+        },
+        "'cam0.resolution' expected \\[width, height\\] in whole pixels, each in "
+        "\\[1, 32768\\]");
+  }
 }
 
 TEST(Dataset, BadImages) {

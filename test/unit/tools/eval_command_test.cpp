@@ -68,7 +68,7 @@ TEST(EvalCommand, BadFilesAndArgumentsGiveClearErrors) {
 
   r = radvio({"eval", gt, kTmp + "/missing.tum"});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.output.find("missing.tum: cannot be opened"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("missing.tum: does not exist"), std::string::npos) << r.output;
 
   r = radvio({"eval", writeFile("empty.tum", "# nothing\n"), gt});
   EXPECT_EQ(r.exit_code, 1);

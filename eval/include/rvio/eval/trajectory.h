@@ -29,7 +29,12 @@ void writeTum(const std::string& path, const Trajectory& trajectory);
 enum class NonFiniteValues { kReject, kAccept };
 
 /// Reads a TUM file; throws std::runtime_error naming the path and line on a malformed row,
-/// a non-finite value (unless accepted), a non-unit quaternion or non-increasing stamps.
+/// a non-finite value (unless accepted), a non-unit quaternion, a stamp outside the int64
+/// nanosecond range or non-increasing stamps. The file is read bounded (rvio/core/file_read.h:
+/// a regular file of at most kTrajectoryFile's size).
 Trajectory readTum(const std::string& path, NonFiniteValues non_finite = NonFiniteValues::kReject);
+/// The same for the text of a TUM file; `source` names it in messages.
+Trajectory parseTum(const std::string& text, const std::string& source,
+                    NonFiniteValues non_finite = NonFiniteValues::kReject);
 
 }  // namespace rvio::eval
