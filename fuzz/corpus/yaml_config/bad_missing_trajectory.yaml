@@ -1,0 +1,3 @@
+# expect: 'trajectory' is required (expected a map of settings)
+name: missing_trajectory
+scene: {type: flat}

@@ -1,0 +1,3 @@
+# expect: is not valid YAML
+name: [unclosed
+scene: {type: flat
