@@ -3,6 +3,7 @@
 // bad input: malformed, wrong types, truncated, duplicate keys, nesting too deep.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -230,20 +231,32 @@ TEST(JsonIo, DeepNestingIsRefusedNotACrash) {
 }
 
 TEST(JsonIo, ManyKeysParseInLinearTime) {
-  // 200 000 keys in one object: about 0.2 s (Release); ordered_json's own insertion, which looks
-  // every key up among those before it, took 9 s for 100 000 (docs/results/2026-12-24-fuzzing.md)
-  std::string text = "{";
-  for (int k = 0; k < 200000; ++k) text += (k ? ",\"k" : "\"k") + std::to_string(k) + "\": 1";
-  text += "}";
-  const auto start = std::chrono::steady_clock::now();
-  const Json j = parseJson(text, "t.json");
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // ordered_json's own insertion looks every key up among those before it: 100 000 keys took 9 s
+  // (docs/results/2026-12-24-fuzzing.md). Four times the keys must take about four times as long,
+  // not sixteen: the best of three runs each, so that the machine's load cancels out.
+  const auto object = [](int keys) {
+    std::string text = "{";
+    for (int k = 0; k < keys; ++k) text += (k ? ",\"k" : "\"k") + std::to_string(k) + "\": 1";
+    return text + "}";
+  };
+  const auto best_seconds = [](const std::string& text) {
+    double best = 1e9;
+    for (int run = 0; run < 3; ++run) {
+      const auto start = std::chrono::steady_clock::now();
+      const Json j = parseJson(text, "t.json");
+      best = std::min(
+          best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    return best;
+  };
+  const std::string small = object(50000), large = object(200000);
+  const double ratio = best_seconds(large) / best_seconds(small);
+  EXPECT_LT(ratio, 10.0) << "200 000 keys take " << ratio << " times as long as 50 000";
+  const Json j = parseJson(large, "t.json");
   EXPECT_EQ(j.size(), 200000u);
   EXPECT_EQ(j.begin().key(), "k0");  // order kept
   EXPECT_EQ((--j.end()).key(), "k199999");
-  EXPECT_LT(seconds, 5.0);
-  EXPECT_EQ(parseError(text.substr(0, text.size() - 1) + ",\"k7\": 2}"),
+  EXPECT_EQ(parseError(large.substr(0, large.size() - 1) + ",\"k7\": 2}"),
             "t.json: duplicate key 'k7'");
 }
 

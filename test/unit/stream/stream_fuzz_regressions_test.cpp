@@ -59,8 +59,8 @@ INSTANTIATE_TEST_SUITE_P(FuzzRegressions,
 TEST(FuzzRegressions, CamchainResolutionOutOfIntRangeIsRefused) {
   const auto inputs = fuzzRegressionInputs("camchain_yaml");
   ASSERT_FALSE(inputs.empty());
-  rvio::sim::PinholeIntrinsics k;
-  rvio::sim::SensorExtrinsics T_BC;
+  rvio::PinholeIntrinsics k;
+  rvio::SensorExtrinsics T_BC;
   try {
     rvio::sim::dataset::parseCamchain(readFile(inputs[0]), "camchain.yaml", k, T_BC);
     ADD_FAILURE() << "accepted";
