@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rvio/core/file_read.h"
 #include "rvio/eval/ape.h"
 #include "rvio/eval/atomic_file.h"
 #include "rvio/eval/drift.h"
@@ -354,11 +355,7 @@ void writeRunMetrics(const std::string& path, const RunMetrics& metrics) {
 }
 
 RunMetrics readRunMetrics(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot be opened");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return runMetricsFromJson(parseJson(text.str(), path), path);
+  return runMetricsFromJson(parseJson(readFile(path, kJsonFile), path), path);
 }
 
 }  // namespace rvio::eval

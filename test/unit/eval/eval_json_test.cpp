@@ -3,7 +3,10 @@
 // bad input: malformed, wrong types, truncated, duplicate keys, nesting too deep.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -224,6 +227,51 @@ TEST(JsonIo, DeepNestingIsRefusedNotACrash) {
     ADD_FAILURE() << "accepted";
   } catch (const JsonError& e) {
     EXPECT_EQ(std::string(e.what()), path + ": nesting deeper than 200 levels");
+  }
+}
+
+TEST(JsonIo, ManyKeysParseInLinearTime) {
+  // ordered_json's own insertion looks every key up among those before it: 100 000 keys took 9 s
+  // (docs/results/2026-12-24-fuzzing.md). Four times the keys must take about four times as long,
+  // not sixteen: the best of three runs each, so that the machine's load cancels out.
+  const auto object = [](int keys) {
+    std::string text = "{";
+    for (int k = 0; k < keys; ++k) text += (k ? ",\"k" : "\"k") + std::to_string(k) + "\": 1";
+    return text + "}";
+  };
+  const auto best_seconds = [](const std::string& text) {
+    double best = 1e9;
+    for (int run = 0; run < 3; ++run) {
+      const auto start = std::chrono::steady_clock::now();
+      const Json j = parseJson(text, "t.json");
+      best = std::min(
+          best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    return best;
+  };
+  const std::string small = object(50000), large = object(200000);
+  const double ratio = best_seconds(large) / best_seconds(small);
+  EXPECT_LT(ratio, 10.0) << "200 000 keys take " << ratio << " times as long as 50 000";
+  const Json j = parseJson(large, "t.json");
+  EXPECT_EQ(j.size(), 200000u);
+  EXPECT_EQ(j.begin().key(), "k0");  // order kept
+  EXPECT_EQ((--j.end()).key(), "k199999");
+  EXPECT_EQ(parseError(large.substr(0, large.size() - 1) + ",\"k7\": 2}"),
+            "t.json: duplicate key 'k7'");
+}
+
+TEST(RunMetricsJson, ADirectoryOrADeviceIsNamedNotRead) {
+  const std::string dir = kTmp + "/a_dir_metrics.json";
+  std::filesystem::create_directories(dir);
+  for (const auto& [path, problem] :
+       {std::pair<std::string, std::string>{dir, "is a directory, not a file"},
+        {"/dev/zero", "is not a regular file (a device, FIFO or socket)"}}) {
+    try {
+      readRunMetrics(path);
+      ADD_FAILURE() << "accepted " << path;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), path + ": " + problem);
+    }
   }
 }
 
