@@ -8,6 +8,8 @@
 #include <limits>
 #include <sstream>
 
+#include "table_text.h"
+
 namespace rvio::eval {
 
 const std::vector<std::pair<std::string, std::string>>& paperConfigurations() {
@@ -39,6 +41,8 @@ std::vector<RunMetrics> inPaperOrder(std::vector<RunMetrics> runs) {
 
 namespace {
 
+using namespace table_text;
+
 const char* kFailed = "×";
 const char* kNotComputable = "−";
 
@@ -50,12 +54,6 @@ struct Group {
   std::string unit;   // e.g. "m"
   MetricOf metric;
 };
-
-std::string fixed(double x, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  return buf;
-}
 
 std::string orDash(const std::optional<double>& x, int decimals) {
   return x ? fixed(*x, decimals) : kNotComputable;
@@ -114,26 +112,6 @@ Group allPairsGroup() {
 
 std::string sequenceName(const RunMetrics& run) {
   return run.drift_variant == "return_to_start" ? run.scenario + " †" : run.scenario;
-}
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-
-std::string markdownRow(const std::vector<std::string>& cells) {
-  std::string row = "|";
-  for (const std::string& c : cells) row += " " + c + " |";
-  return row + "\n";
-}
-
-std::string markdownRule(size_t left, size_t numeric) {
-  std::string row = "|";
-  for (size_t i = 0; i < left; ++i) row += " --- |";
-  for (size_t i = 0; i < numeric; ++i) row += " ---: |";
-  return row + "\n";
 }
 
 void appendGroup(std::vector<std::string>& md,
