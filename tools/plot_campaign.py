@@ -18,6 +18,8 @@ import os
 import sys
 
 ORDER = ["rio", "vio", "radvio", "rrxio", "imu"]
+PAPER = ["forest1", "forest2", "forest3", "forest4", "indoor_dark1", "indoor_dark2", "indoor_fog1",
+         "indoor_fog2", "field1", "field2"]
 TITLES = {"rio": "RIO", "vio": "VIO", "radvio": "RadVIO", "rrxio": "RRxIO", "imu": "IMU"}
 COLOURS = {"rio": "tab:blue", "vio": "tab:orange", "radvio": "tab:green", "rrxio": "tab:red",
            "imu": "tab:gray"}
@@ -77,6 +79,7 @@ def main():
         g = (r["scenario"], r["variant"])
         if g not in groups:
             groups.append(g)
+    groups.sort(key=lambda g: PAPER.index(g[0]) if g[0] in PAPER else len(PAPER))  # campaign.md's
     configs = sorted({r["configuration"] for r in rows},
                      key=lambda c: ORDER.index(c) if c in ORDER else len(ORDER))
     cell = {}

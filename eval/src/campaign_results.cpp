@@ -381,22 +381,13 @@ std::string ciText(const SampleSummary& s, int decimals) {
 
 std::string comparisonText(const CampaignComparison& c, int decimals) {
   const PairedDifference& d = c.difference;
-  std::string t;
-  if (d.n == 0) {
-    t = "−";
-  } else {
-    t = fixed(d.mean, decimals);
-    if (d.ci_low && d.ci_high) {
-      t += " [" + fixed(*d.ci_low, decimals) + ", " + fixed(*d.ci_high, decimals) + "]";
-    }
-    t += ", wins " + fixed(d.win_rate * static_cast<double>(d.n), d.ties % 2 ? 1 : 0) + "/" +
+  if (d.n == 0) return "−";
+  std::string t = fixed(d.mean, decimals);
+  if (d.ci_low && d.ci_high) {
+    t += " [" + fixed(*d.ci_low, decimals) + ", " + fixed(*d.ci_high, decimals) + "]";
+  }
+  return t + ", wins " + fixed(d.win_rate * static_cast<double>(d.n), d.ties % 2 ? 1 : 0) + "/" +
          std::to_string(d.n);
-  }
-  if (c.only_reference_ok > 0 || c.only_other_ok > 0) {
-    t += "; only " + c.reference + " ok " + std::to_string(c.only_reference_ok) + ", only " +
-         c.other + " ok " + std::to_string(c.only_other_ok);
-  }
-  return t;
 }
 
 std::vector<GroupKey> groupsOf(const CampaignResults& results) {
@@ -495,12 +486,14 @@ std::string markdownOf(const CampaignResults& results) {
        << " (lower value; a tie counts half).\n\n";
     std::vector<std::string> chead = {"Sequence", "Other"};
     for (const MetricGroup& mg : metricGroups()) chead.push_back(mg.title + " [" + mg.unit + "]");
-    md << markdownRow(chead) << markdownRule(2, metricGroups().size());
+    chead.push_back("Only " + titleOf(ref) + " worked");
+    chead.push_back("Only the other worked");
+    md << markdownRow(chead) << markdownRule(2, metricGroups().size() + 2);
     for (const GroupKey& g : groups) {
       for (const std::string& other : results.configurations) {
         if (other == ref) continue;
         std::vector<std::string> row = {groupName(g.first, g.second), titleOf(other)};
-        bool found = false;
+        const CampaignComparison* any = nullptr;
         for (const MetricGroup& mg : metricGroups()) {
           const std::string key = keyOf(mg, driftVariantOf(g));
           std::string cell = "−";
@@ -508,12 +501,15 @@ std::string markdownOf(const CampaignResults& results) {
             if (c.scenario == g.first && c.variant == g.second && c.other == other &&
                 c.metric == key) {
               cell = comparisonText(c, mg.decimals);
-              found = true;
+              any = &c;
             }
           }
           row.push_back(cell);
         }
-        if (found) md << markdownRow(row);
+        if (!any) continue;
+        row.push_back(std::to_string(any->only_reference_ok));
+        row.push_back(std::to_string(any->only_other_ok));
+        md << markdownRow(row);
       }
     }
   }
@@ -527,12 +523,24 @@ std::string markdownOf(const CampaignResults& results) {
     }
   }
   if (!failures.str().empty()) md << "\n## Failures\n\n" << failures.str();
+  // missing: a whole run once, else per configuration
   std::ostringstream missing;
-  for (const CampaignRow& r : results.rows) {
-    if (r.status == "missing") {
-      missing << "- run " << r.index << " " << groupName(r.scenario, r.variant) << " seed "
-              << r.seed << " / " << r.configuration << ": " << r.reason << "\n";
+  for (size_t i = 0; i < results.rows.size();) {
+    size_t end = i;
+    bool all_missing = true;
+    while (end < results.rows.size() && results.rows[end].index == results.rows[i].index) {
+      all_missing = all_missing && results.rows[end].status == "missing";
+      ++end;
     }
+    for (size_t k = i; k < end; ++k) {
+      const CampaignRow& r = results.rows[k];
+      if (r.status != "missing") continue;
+      missing << "- run " << r.index << " (" << groupName(r.scenario, r.variant) << ", seed "
+              << r.seed << ")" << (all_missing ? "" : " / " + r.configuration) << ": " << r.reason
+              << "\n";
+      if (all_missing) break;
+    }
+    i = end;
   }
   if (!missing.str().empty()) md << "\n## Missing\n\n" << missing.str();
   return md.str();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "rvio/eval/ape.h"
+#include "rvio/eval/atomic_file.h"
 #include "rvio/eval/drift.h"
 #include "rvio/eval/rpe.h"
 
@@ -297,10 +298,7 @@ RunMetrics runMetricsFromJson(const Json& json, const std::string& source) {
 }
 
 void writeRunMetrics(const std::string& path, const RunMetrics& metrics) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot be written");
-  out << dumpJson(toJson(metrics)) << "\n";
-  if (!out.flush()) throw std::runtime_error(path + ": write failed");
+  writeFileAtomically(path, dumpJson(toJson(metrics)) + "\n");  // a merge never reads half of it
 }
 
 RunMetrics readRunMetrics(const std::string& path) {

@@ -90,7 +90,8 @@ nlohmann::ordered_json toJson(const RunMetrics& metrics);
 RunMetrics runMetricsFromJson(const nlohmann::ordered_json& json, const std::string& source);
 
 /// Writes/reads metrics.json (json_io.h: dumpJson, parseJson); errors name the path, and for a
-/// bad field the key.
+/// bad field the key. The file is written to a temporary name and renamed (atomic_file.h), so a
+/// reader sees the old file or the whole new one.
 void writeRunMetrics(const std::string& path, const RunMetrics& metrics);
 RunMetrics readRunMetrics(const std::string& path);
 
