@@ -101,13 +101,23 @@ CampaignResults mergeCampaign(const std::vector<CampaignRun>& runs,
                               const std::string& reference_configuration) {
   // read every run that has a metrics.json; the others are missing
   std::vector<std::optional<RunMetrics>> metrics;
+  std::vector<std::string> missing_reason;  // of each run without metrics
   std::vector<std::string> seen;
   for (const CampaignRun& run : runs) {
-    const std::filesystem::path file = std::filesystem::path(run.run_dir) / "metrics.json";
-    if (!std::filesystem::exists(file)) {
+    const std::filesystem::path dir(run.run_dir);
+    const std::filesystem::path file = dir / "metrics.json";
+    if (!std::filesystem::exists(dir / kCampaignRunCompleteFile)) {
       metrics.emplace_back();
+      missing_reason.push_back("incomplete: no completion marker '" +
+                               std::string(kCampaignRunCompleteFile) + "' in " + run.run_dir);
       continue;
     }
+    if (!std::filesystem::exists(file)) {
+      metrics.emplace_back();
+      missing_reason.push_back("no metrics.json in " + run.run_dir);
+      continue;
+    }
+    missing_reason.emplace_back();
     metrics.push_back(readRunMetrics(file.string()));
     for (const ConfigurationMetrics& c : metrics.back()->configurations) {
       if (std::find(seen.begin(), seen.end(), c.name) == seen.end()) seen.push_back(c.name);
@@ -125,7 +135,7 @@ CampaignResults mergeCampaign(const std::vector<CampaignRun>& runs,
       const ConfigurationMetrics* m = metrics[i] ? metrics[i]->find(name) : nullptr;
       if (!metrics[i]) {
         row.status = "missing";
-        row.reason = "no metrics.json in " + runs[i].run_dir;
+        row.reason = missing_reason[i];
       } else if (!m) {
         row.status = "missing";
         row.reason = "not in " + runs[i].run_dir + "/metrics.json";

@@ -58,7 +58,7 @@ class CampaignFolder : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  // Runs 0..2 are forest1 with seeds 10, 11, 12; run 3 (seed 13) has no metrics.json.
+  // Runs 0..2 are forest1 with seeds 10, 11, 12, complete; run 3 (seed 13) has no metrics.json.
   std::vector<CampaignRun> writeForestCampaign() {
     std::vector<CampaignRun> runs;
     for (int i = 0; i < 4; ++i) {
@@ -68,7 +68,10 @@ class CampaignFolder : public ::testing::Test {
       r.seed = 10 + static_cast<uint64_t>(i);
       r.run_dir = (dir_ / ("run" + std::to_string(i))).string();
       std::filesystem::create_directories(r.run_dir);
-      if (i < 3) writeRunMetrics(r.run_dir + "/metrics.json", forestRun(i));
+      if (i < 3) {
+        writeRunMetrics(r.run_dir + "/metrics.json", forestRun(i));
+        std::ofstream(r.run_dir + "/" + kCampaignRunCompleteFile);
+      }
       runs.push_back(r);
     }
     return runs;
@@ -155,7 +158,7 @@ TEST_F(CampaignFolder, FilesHoldEveryRowAndTheStatistics) {
   EXPECT_NE(csv.find("\n1,forest1,,11,vio,failed,9,0.9,18,27,final,lost track\n"),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("\n3,forest1,,13,rrxio,missing,,,,,final,no metrics.json in "),
+  EXPECT_NE(csv.find("\n3,forest1,,13,rrxio,missing,,,,,final,incomplete: no completion marker "),
             std::string::npos)
       << csv;
 
@@ -231,6 +234,23 @@ TEST(CampaignTable, VariantsAreRowsOfTheirOwnInRunOrderAfterThePaperScenarios) {
   EXPECT_EQ(*r.cells[3].failureRate(), 1.0);
   const std::string md = formatCampaignResults(r).markdown;
   EXPECT_NE(md.find("| my_scene (speed_mps=2) | 1 | × (1/1 ×) |"), std::string::npos) << md;
+}
+
+TEST_F(CampaignFolder, RunWithoutTheCompletionMarkerIsMissingEvenWithItsMetrics) {
+  std::vector<CampaignRun> runs = writeForestCampaign();
+  std::filesystem::remove(runs[2].run_dir + "/" + kCampaignRunCompleteFile);  // killed after metrics
+  const CampaignResults r = mergeCampaign(runs);
+  const CampaignCell* radvio = r.find("forest1", "", "radvio");
+  ASSERT_TRUE(radvio);
+  EXPECT_EQ(radvio->completed, 2);
+  EXPECT_EQ(radvio->missing, 2);
+  EXPECT_NEAR(radvio->metric("ape_m")->mean, 0.15, 1e-12);
+  for (const CampaignRow& row : r.rows) {
+    if (row.index == 2) {
+      EXPECT_EQ(row.status, "missing");
+      EXPECT_NE(row.reason.find("incomplete: no completion marker"), std::string::npos) << row.reason;
+    }
+  }
 }
 
 TEST_F(CampaignFolder, MalformedMetricsJsonIsAnErrorNamingTheFile) {

@@ -6,8 +6,8 @@
 //   campaign.csv   one row per run × configuration, long form:
 //                  index,scenario,variant,seed,configuration,status,ape_m,rpe10_m,
 //                  drift_cm_per_m,return_to_start_cm_per_m,drift_variant,reason
-//                  status: ok | failed | missing (the run has no complete metrics.json, or it
-//                  lacks this configuration); an empty cell is a value that cannot be computed.
+//                  status: ok | failed | missing (the run is incomplete: no completion marker
+//                  or no metrics.json; or it lacks this configuration); an empty cell is a value that cannot be computed.
 //   campaign.md    the paper's table: per scenario (× variant) row, APE, RPE 10 m and drift per
 //                  configuration as "mean ± std" over the runs that did not fail, failures as
 //                  k/N; a cell is bold only where its 95 % CI lies below the CI of the next best.
@@ -94,7 +94,12 @@ struct CampaignResults {
                            const std::string& configuration) const;
 };
 
-// Reads every run's metrics.json (a missing/incomplete run is reported as status "missing"),
+/// The file the campaign runner writes into a run folder once the run's process exited 0 with its
+/// metrics.json in place (the engine's rvio::sim::kRunCompleteFile names the same file).
+inline constexpr const char* kCampaignRunCompleteFile = "complete";
+
+// Reads every run's metrics.json (a missing/incomplete run is reported as status "missing": no
+// kCampaignRunCompleteFile, e.g. a run killed mid-way, or no metrics.json),
 // computes the statistics and paired comparisons. Throws std::runtime_error naming the file on a
 // malformed metrics.json.
 CampaignResults mergeCampaign(const std::vector<CampaignRun>& runs,
