@@ -9,6 +9,10 @@ reason; docs/campaigns.md) and writes
                                  (quartiles, median line, whiskers to the extreme values) and
                                  every run as a dot; log scale. k/N under a box: k of N runs failed.
   figures/campaign_failures.png  the failure rate k/N per scenario and configuration.
+  figures/campaign_nees.png      from DIR/campaign_nees.csv, when it exists: per scenario (row)
+                                 and configuration (column), the average NEES of position,
+                                 attitude and velocity over the runs against time, with the
+                                 two-sided 95 % band of chi-square(3N)/N shaded (log scale).
 Usage: plot_campaign.py DIR. Exit 0 on success, 1 if the CSV is missing or malformed or
 matplotlib is absent.
 """
@@ -172,7 +176,66 @@ def main():
     fig.savefig(out, dpi=100)
     plt.close(fig)
     print("plot_campaign: wrote %s" % out)
+
+    nees_path = os.path.join(folder, "campaign_nees.csv")
+    if os.path.exists(nees_path):
+        try:
+            plot_nees(plt, nees_path, os.path.join(figures, "campaign_nees.png"), title)
+        except (OSError, ValueError, KeyError) as e:
+            print("plot_campaign: %s: %s" % (nees_path, e))
+            return 1
     return 0
+
+
+def plot_nees(plt, path, out, title):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    series = {}
+    for r in rows:
+        series.setdefault((r["scenario"], r["variant"]), {}).setdefault(r["configuration"],
+                                                                        []).append(r)
+    groups = sorted(series, key=lambda g: PAPER.index(g[0]) if g[0] in PAPER else len(PAPER))
+    configs = sorted({c for g in series.values() for c in g},
+                     key=lambda c: ORDER.index(c) if c in ORDER else len(ORDER))
+    height = 2.4 * len(groups) + 1.0
+    fig, axes = plt.subplots(len(groups), len(configs), squeeze=False, sharex=True,
+                             figsize=(3.6 * len(configs), height))
+    for gi, g in enumerate(groups):
+        for ci, c in enumerate(configs):
+            ax = axes[gi][ci]
+            mine = series[g].get(c, [])
+            if not mine:
+                ax.set_visible(False)
+                continue
+            t = [float(r["t_s"]) for r in mine]
+            ax.fill_between(t, [float(r["lower"]) for r in mine],
+                            [float(r["upper"]) for r in mine], color="0.85", step="post",
+                            label="95 % band")
+            for key, label, colour in (("nees_pos", "position", "tab:blue"),
+                                       ("nees_att", "attitude", "tab:orange"),
+                                       ("nees_vel", "velocity", "tab:green")):
+                ax.plot(t, [max(float(r[key]), 1e-3) for r in mine], color=colour, linewidth=1,
+                        label=label, drawstyle="steps-post")
+            ax.axhline(3.0, color="black", linewidth=0.6, linestyle=":")
+            ax.set_yscale("log")
+            ax.set_ylim(bottom=1e-2)
+            ax.grid(True, which="both", alpha=0.25)
+            runs = max(int(r["runs"]) for r in mine)
+            ax.set_title("%s %s (%d runs)" % (group_name(*g).replace("\n", " "), TITLES.get(c, c),
+                                              runs), fontsize=9)
+            if ci == 0:
+                ax.set_ylabel("average NEES")
+            if gi == len(groups) - 1:
+                ax.set_xlabel("t [s]")
+    handles, labels = next(ax for row in axes for ax in row if ax.get_visible()).get_legend_handles_labels()
+    fig.suptitle("%s: average NEES (3 expected, dotted) with the 95 %% band" % title, fontsize=10,
+                 y=1 - 0.12 / height)
+    fig.legend(handles, labels, loc="upper center", ncol=4, fontsize=8,
+               bbox_to_anchor=(0.5, 1 - 0.32 / height))
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.75 / height))
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    print("plot_campaign: wrote %s" % out)
 
 
 if __name__ == "__main__":

@@ -95,6 +95,27 @@ CampaignRow rowOf(const CampaignRun& run, const std::string& configuration) {
 
 using GroupKey = std::pair<std::string, std::string>;  // scenario, variant
 
+// The average NEES of each cell over its ok runs that have a <config>_nees.csv.
+std::vector<CampaignNees> campaignNees(const CampaignResults& results) {
+  std::vector<CampaignNees> out;
+  for (const CampaignCell& cell : results.cells) {
+    std::vector<std::vector<NeesRecord>> runs;
+    for (const CampaignRow& r : results.rows) {
+      if (r.scenario != cell.scenario || r.variant != cell.variant ||
+          r.configuration != cell.configuration || r.status != "ok") {
+        continue;
+      }
+      const std::filesystem::path file =
+          std::filesystem::path(r.run_dir) / (r.configuration + "_nees.csv");
+      if (std::filesystem::exists(file)) runs.push_back(readNeesCsv(file.string()));
+    }
+    if (runs.empty()) continue;
+    out.push_back({cell.scenario, cell.variant, cell.configuration, static_cast<int>(runs.size()),
+                   averageNees(runs)});
+  }
+  return out;
+}
+
 }  // namespace
 
 CampaignResults mergeCampaign(const std::vector<CampaignRun>& runs,
@@ -151,7 +172,9 @@ CampaignResults mergeCampaign(const std::vector<CampaignRun>& runs,
       rows.push_back(std::move(row));
     }
   }
-  return campaignFromRows(std::move(rows), reference_configuration);
+  CampaignResults results = campaignFromRows(std::move(rows), reference_configuration);
+  results.nees = campaignNees(results);
+  return results;
 }
 
 CampaignResults campaignFromRows(std::vector<CampaignRow> rows,
@@ -524,6 +547,36 @@ std::string markdownOf(const CampaignResults& results) {
     }
   }
 
+  // consistency
+  if (!results.nees.empty()) {
+    md << "\n## Consistency: average NEES over the runs that did not fail\n\n"
+       << "Each run's NEES of position, attitude and velocity from the estimator's own covariance "
+          "(3 expected for each, χ²(3)), averaged over the runs per 0.5 s; the mean of that "
+          "average over the flight, and the share of the time it lies inside the two-sided 95 % "
+          "band χ²(3N)/N of N runs. Below the band: the covariance is too large "
+          "(underconfident); above: too small (overconfident).\n\n"
+       << markdownRow({"Sequence", "Configuration", "Runs", "Position", "Attitude", "Velocity",
+                       "Position in band", "Attitude in band", "Velocity in band"})
+       << markdownRule(2, 7);
+    for (const CampaignNees& n : results.nees) {
+      double pos = 0, att = 0, vel = 0;
+      int in_pos = 0, in_att = 0, in_vel = 0;
+      for (const AverageNees& a : n.over_time) {
+        pos += a.pos;
+        att += a.att;
+        vel += a.vel;
+        in_pos += a.pos >= a.lower && a.pos <= a.upper;
+        in_att += a.att >= a.lower && a.att <= a.upper;
+        in_vel += a.vel >= a.lower && a.vel <= a.upper;
+      }
+      const double bins = static_cast<double>(std::max<size_t>(1, n.over_time.size()));
+      const auto share = [&](int k) { return fixed(100.0 * k / bins, 0) + " %"; };
+      md << markdownRow({groupName(n.scenario, n.variant), titleOf(n.configuration),
+                         std::to_string(n.runs), fixed(pos / bins, 2), fixed(att / bins, 2),
+                         fixed(vel / bins, 2), share(in_pos), share(in_att), share(in_vel)});
+    }
+  }
+
   // failure reasons
   std::ostringstream failures;
   for (const CampaignCell& c : results.cells) {
@@ -566,6 +619,20 @@ std::string csvOf(const CampaignResults& results) {
         << exact(r.rpe10_m) << "," << exact(r.drift_cm_per_m) << ","
         << exact(r.return_to_start_cm_per_m) << "," << r.drift_variant << ","
         << csvField(r.reason) << "\n";
+  }
+  return csv.str();
+}
+
+std::string neesCsvOf(const CampaignResults& results) {
+  if (results.nees.empty()) return "";
+  std::ostringstream csv;
+  csv << "scenario,variant,configuration,t_s,runs,nees_pos,nees_att,nees_vel,lower,upper\n";
+  for (const CampaignNees& n : results.nees) {
+    for (const AverageNees& a : n.over_time) {
+      csv << csvField(n.scenario) << "," << csvField(n.variant) << "," << csvField(n.configuration)
+          << "," << exact(a.t_s) << "," << a.runs << "," << exact(a.pos) << "," << exact(a.att)
+          << "," << exact(a.vel) << "," << exact(a.lower) << "," << exact(a.upper) << "\n";
+    }
   }
   return csv.str();
 }
@@ -621,6 +688,23 @@ Json jsonOf(const CampaignResults& results) {
     comparisons.push_back(std::move(cj));
   }
   j["comparisons"] = std::move(comparisons);
+  Json nees = Json::array();
+  for (const CampaignNees& n : results.nees) {
+    Json nj = Json::object();
+    nj["scenario"] = n.scenario;
+    nj["variant"] = n.variant;
+    nj["configuration"] = n.configuration;
+    nj["runs"] = n.runs;
+    Json bins = Json::array();
+    for (const AverageNees& a : n.over_time) {
+      bins.push_back(Json{{"t_s", a.t_s}, {"runs", a.runs}, {"nees_pos", a.pos},
+                          {"nees_att", a.att}, {"nees_vel", a.vel}, {"lower", a.lower},
+                          {"upper", a.upper}});
+    }
+    nj["over_time"] = std::move(bins);
+    nees.push_back(std::move(nj));
+  }
+  j["nees"] = std::move(nees);
   Json rows = Json::array();
   for (const CampaignRow& r : results.rows) {
     Json rj = Json::object();
@@ -643,7 +727,8 @@ Json jsonOf(const CampaignResults& results) {
 }  // namespace
 
 CampaignFiles formatCampaignResults(const CampaignResults& results) {
-  return {markdownOf(results), csvOf(results), dumpJson(jsonOf(results)) + "\n"};
+  return {markdownOf(results), csvOf(results), dumpJson(jsonOf(results)) + "\n",
+          neesCsvOf(results)};
 }
 
 void writeCampaignResults(const CampaignResults& results, const std::string& out_dir) {
@@ -653,6 +738,9 @@ void writeCampaignResults(const CampaignResults& results, const std::string& out
   writeFileAtomically((dir / "campaign.md").string(), files.markdown);
   writeFileAtomically((dir / "campaign.csv").string(), files.csv);
   writeFileAtomically((dir / "campaign.json").string(), files.json);
+  if (!files.nees_csv.empty()) {
+    writeFileAtomically((dir / "campaign_nees.csv").string(), files.nees_csv);
+  }
 }
 
 }  // namespace rvio::eval

@@ -110,6 +110,11 @@ RunMetrics writeRunFolder(const std::string& dir, const RunOutput& run, Evaluati
                                extrinsicErrors(c.radar_extrinsic, *run.radar_extrinsic_truth));
       }
     }
+    if (!c.covariance.empty()) {
+      writeCovarianceCsv(path(c.name + "_covariance.csv"), c.covariance);
+      writeNeesCsv(path(c.name + "_nees.csv"),
+                   computeNees(run.ground_truth, c.estimate, c.covariance));
+    }
     ConfigurationMetrics m = evaluateConfiguration(
         c.name, run.ground_truth, c.estimate, options, c.estimator_reported_divergence);
     m.ms_per_image = c.ms_per_image;

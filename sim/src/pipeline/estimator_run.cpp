@@ -27,6 +27,19 @@ std::map<std::string, int64_t> rejectedCounts(const estimator::Health& h) {
           {"before_init", h.before_init}};
 }
 
+/// The position, attitude and velocity blocks of an output's error-state covariance
+/// (estimator/state/state_layout.h) and its body velocity, for the run folder's NEES.
+eval::CovarianceRecord covarianceOf(const estimator::EstimatorOutput& o) {
+  using L = estimator::StateLayout;
+  eval::CovarianceRecord r;
+  r.t_ns = o.t_ns;
+  r.v_B = o.v_B;
+  r.P_pos = o.covariance.block<3, 3>(L::kPos, L::kPos);
+  r.P_att = o.covariance.block<3, 3>(L::kAtt, L::kAtt);
+  r.P_vel = o.covariance.block<3, 3>(L::kVel, L::kVel);
+  return r;
+}
+
 class EstimatorRun : public ConfigurationRun {
  public:
   EstimatorRun(const std::string& name, const estimator::OdometryConfig& config)
@@ -78,6 +91,7 @@ class EstimatorRun : public ConfigurationRun {
     out.radar_updates = updates_;
     out.radar_extrinsic = extrinsics_;
     out.rejected = rejectedCounts(odometry_.health());
+    out.covariance = covariance_;
     return out;
   }
 
@@ -93,6 +107,9 @@ class EstimatorRun : public ConfigurationRun {
       p.p_IB_I = o.p_IB_I;
       p.q_IB = o.q_IB;
       poses_.push_back(p);
+      if (covariance_.empty() || o.t_ns - covariance_.back().t_ns >= 100'000'000) {
+        covariance_.push_back(covarianceOf(o));  // at most 10 Hz; read only: estimates unchanged
+      }
       if (o.radar && estimatesRadarExtrinsics() &&
           (extrinsics_.empty() || o.t_ns - extrinsics_.back().t_ns >= 100'000'000)) {
         eval::ExtrinsicRecord e;  // at most 10 Hz
@@ -130,6 +147,7 @@ class EstimatorRun : public ConfigurationRun {
   eval::Trajectory poses_;
   std::vector<eval::RadarUpdateRecord> updates_;
   std::vector<eval::ExtrinsicRecord> extrinsics_;
+  std::vector<eval::CovarianceRecord> covariance_;
 };
 
 }  // namespace

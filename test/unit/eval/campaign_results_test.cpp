@@ -297,14 +297,48 @@ TEST_F(CampaignFolder, IndependentScriptRecomputesTheStatisticsFromTheCsv) {
       << differ.output;
 }
 
+// Each run's NEES of radvio 1, 2, 3 and of vio 4, 5 (failed: left out), 6 at t = 0 and 0.6 s.
+void writeNees(const std::vector<CampaignRun>& runs) {
+  for (int i = 0; i < 3; ++i) {
+    for (const auto& [name, value] :
+         std::vector<std::pair<std::string, double>>{{"radvio", 1.0 + i}, {"vio", 4.0 + i}}) {
+      writeNeesCsv(runs[i].run_dir + "/" + name + "_nees.csv",
+                   {{0, value, 2 * value, 3.0}, {600'000'000, value, value, value}});
+    }
+  }
+}
+
+TEST_F(CampaignFolder, NeesIsAveragedOverTheRunsThatDidNotFail) {
+  const std::vector<CampaignRun> runs = writeForestCampaign();
+  writeNees(runs);
+  const CampaignResults r = mergeCampaign(runs);
+  ASSERT_EQ(r.nees.size(), 2u);  // vio, radvio (rrxio wrote none)
+  EXPECT_EQ(r.nees[0].configuration, "vio");
+  EXPECT_EQ(r.nees[0].runs, 2);
+  ASSERT_EQ(r.nees[0].over_time.size(), 2u);
+  EXPECT_NEAR(r.nees[0].over_time[0].pos, 5.0, 1e-12);  // (4 + 6)/2
+  EXPECT_EQ(r.nees[1].configuration, "radvio");
+  EXPECT_NEAR(r.nees[1].over_time[0].att, 4.0, 1e-12);  // (2 + 4 + 6)/3
+  EXPECT_EQ(r.nees[1].over_time[1].t_s, 0.5);
+  const std::string out = (dir_ / "out").string();
+  writeCampaignResults(r, out);
+  const std::string csv = readFile(out + "/campaign_nees.csv");
+  EXPECT_NE(csv.find("\nforest1,,radvio,0,3,2,4,3,"), std::string::npos) << csv;
+  EXPECT_NE(readFile(out + "/campaign.md").find("| forest1 | RadVIO | 3 | 2.00 | 3.00 | 2.50 |"),
+            std::string::npos)
+      << readFile(out + "/campaign.md");
+}
+
 TEST_F(CampaignFolder, PlotScriptWritesTheBoxPlotsAndFailureRates) {
   if (!pythonHasModule(systemPython(), "matplotlib")) GTEST_SKIP() << "python3-matplotlib missing";
   const std::string out = (dir_ / "out").string();
-  writeCampaignResults(mergeCampaign(writeForestCampaign()), out);
+  const std::vector<CampaignRun> runs = writeForestCampaign();
+  writeNees(runs);
+  writeCampaignResults(mergeCampaign(runs), out);
   const rvio::process::ProcessResult r =
       runPlotScript(std::string(RVIO_SOURCE_DIR) + "/tools/plot_campaign.py", out);
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  for (const char* name : {"campaign_boxplots.png", "campaign_failures.png"}) {
+  for (const char* name : {"campaign_boxplots.png", "campaign_failures.png", "campaign_nees.png"}) {
     EXPECT_GT(std::filesystem::file_size(out + "/figures/" + name), 10000u) << name;
   }
   const rvio::process::ProcessResult missing =

@@ -13,6 +13,9 @@
 //                  k/N; a cell is bold only where its 95 % CI lies below the CI of the next best.
 //                  Then the failure rates with reasons, the CIs, and the paired comparisons.
 //   campaign.json  everything: the rows, the statistics and the comparisons.
+//   campaign_nees.csv  scenario,variant,configuration,t_s,runs,nees_pos,nees_att,nees_vel,
+//                  lower,upper: the average NEES over the runs that did not fail, per 0.5 s, with
+//                  the 95 % χ² band for that many runs (consistency.h); when runs wrote NEES.
 //
 // The statistics (statistics.h) are over the runs whose configuration has status ok and whose
 // value can be computed; the failure rate is k/N over the runs that completed (ok or failed),
@@ -27,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "rvio/eval/consistency.h"
 #include "rvio/eval/statistics.h"
 
 namespace rvio::eval {
@@ -83,12 +87,21 @@ struct CampaignComparison {
   int only_other_ok = 0;           ///< runs where the other is ok and the reference failed
 };
 
+/// The average NEES over the runs of one scenario × variant × configuration whose configuration
+/// did not fail, from each run's <config>_nees.csv (consistency.h).
+struct CampaignNees {
+  std::string scenario, variant, configuration;
+  int runs = 0;                       ///< runs with a NEES file
+  std::vector<AverageNees> over_time;  ///< 0.5 s bins
+};
+
 struct CampaignResults {
   std::string reference_configuration;
   std::vector<std::string> configurations;  ///< the paper's order (rio, vio, radvio, rrxio), then others
   std::vector<CampaignRow> rows;            ///< by run index, then configurations' order
   std::vector<CampaignCell> cells;          ///< by scenario (paper order), variant (first seen), configuration
   std::vector<CampaignComparison> comparisons;  ///< by scenario, variant, other, metric
+  std::vector<CampaignNees> nees;           ///< cells' order; only where runs had NEES files
 
   const CampaignCell* find(const std::string& scenario, const std::string& variant,
                            const std::string& configuration) const;
@@ -111,10 +124,11 @@ CampaignResults campaignFromRows(std::vector<CampaignRow> rows,
 
 struct CampaignFiles {
   std::string markdown, csv, json;
+  std::string nees_csv;  ///< empty: no run had NEES
 };
 CampaignFiles formatCampaignResults(const CampaignResults& results);
 
-// Writes campaign.md, campaign.csv, campaign.json into out_dir (each to a temporary name, then renamed).
+// Writes campaign.md, campaign.csv, campaign.json (and campaign_nees.csv) into out_dir (each to a temporary name, then renamed).
 void writeCampaignResults(const CampaignResults& results, const std::string& out_dir);
 
 }  // namespace rvio::eval

@@ -9,6 +9,9 @@
 //   <config>_updates.csv   t,radar_points,doppler_inliers,speed     one row per radar update
 //   <config>_extrinsics.csv, extrinsics_truth.csv     t,px,py,pz,qx,qy,qz,qw   (p_BR_B, q_BR)
 //   <config>_extrinsic_error.csv   t,rotation_error_deg,translation_error_m   (when the truth is known)
+//   <config>_covariance.csv, <config>_nees.csv        the estimator's covariance blocks and the
+//                                                     NEES of position, attitude, velocity
+//                                                     (consistency.h; when it reported them)
 //   metrics.json                                      scored here with evaluateConfiguration
 #pragma once
 
@@ -17,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "rvio/eval/consistency.h"
 #include "rvio/eval/run_metrics.h"
 
 namespace rvio::eval {
@@ -42,6 +46,7 @@ struct ConfigurationOutput {
   std::vector<RadarUpdateRecord> radar_updates;  ///< empty: no _updates.csv
   std::vector<ExtrinsicRecord> radar_extrinsic;  ///< empty: no _extrinsics.csv
   std::map<std::string, int64_t> rejected;  ///< the estimator's rejection counters (metrics.json)
+  std::vector<CovarianceRecord> covariance;  ///< empty: no _covariance.csv, no _nees.csv
 };
 
 struct RunOutput {
