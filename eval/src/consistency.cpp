@@ -42,16 +42,19 @@ std::vector<std::vector<double>> readNumbers(const std::string& path, const std:
   for (int number = 2; std::getline(in, line); ++number) {
     if (line.empty()) continue;
     std::vector<double> row;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) {
-      char* end = nullptr;
-      const double x = std::strtod(cell.c_str(), &end);
-      if (cell.empty() || *end != '\0') {
+    for (size_t begin = 0;;) {  // an empty cell is a value that is not finite (NaN)
+      const size_t end = std::min(line.find(',', begin), line.size());
+      const std::string cell = line.substr(begin, end - begin);
+      char* stop = nullptr;
+      const double x = cell.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                    : std::strtod(cell.c_str(), &stop);
+      if (!cell.empty() && *stop != '\0') {
         throw std::runtime_error(path + ":" + std::to_string(number) + ": '" + cell +
                                  "' is not a number");
       }
       row.push_back(x);
+      if (end == line.size()) break;
+      begin = end + 1;
     }
     if (row.size() != columns) {
       throw std::runtime_error(path + ":" + std::to_string(number) + ": " +
@@ -63,13 +66,19 @@ std::vector<std::vector<double>> readNumbers(const std::string& path, const std:
   return rows;
 }
 
+// ",x" with 9 significant digits, or "," alone for a value that is not finite (the run folder's
+// CSV files hold finite numbers or empty cells).
+void appendValue(std::ostringstream& out, double x) {
+  out << ',';
+  if (!std::isfinite(x)) return;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", x);
+  out << buf;
+}
+
 void appendUpper(std::ostringstream& out, const Eigen::Matrix3d& P) {
-  char buf[64];
   for (int r = 0; r < 3; ++r) {
-    for (int c = r; c < 3; ++c) {
-      std::snprintf(buf, sizeof buf, ",%.9g", P(r, c));
-      out << buf;
-    }
+    for (int c = r; c < 3; ++c) appendValue(out, P(r, c));
   }
 }
 
@@ -107,11 +116,11 @@ Eigen::Vector3d logOf(Eigen::Quaterniond q) {
 void writeCovarianceCsv(const std::string& path, const std::vector<CovarianceRecord>& rows) {
   std::ostringstream out;
   out << kCovarianceHeader << "\n";
-  char buf[96];
+  char buf[32];
   for (const CovarianceRecord& r : rows) {
-    std::snprintf(buf, sizeof buf, "%.9f,%.9g,%.9g,%.9g", nsToSeconds(r.t_ns), r.v_B.x(),
-                  r.v_B.y(), r.v_B.z());
+    std::snprintf(buf, sizeof buf, "%.9f", nsToSeconds(r.t_ns));
     out << buf;
+    for (int i = 0; i < 3; ++i) appendValue(out, r.v_B(i));
     appendUpper(out, r.P_pos);
     appendUpper(out, r.P_att);
     appendUpper(out, r.P_vel);
@@ -182,11 +191,14 @@ std::vector<NeesRecord> computeNees(const Trajectory& ground_truth,
 void writeNeesCsv(const std::string& path, const std::vector<NeesRecord>& rows) {
   std::ostringstream out;
   out << kNeesHeader << "\n";
-  char buf[128];
+  char buf[32];
   for (const NeesRecord& r : rows) {
-    std::snprintf(buf, sizeof buf, "%.9f,%.9g,%.9g,%.9g\n", nsToSeconds(r.t_ns), r.pos, r.att,
-                  r.vel);
+    std::snprintf(buf, sizeof buf, "%.9f", nsToSeconds(r.t_ns));
     out << buf;
+    appendValue(out, r.pos);
+    appendValue(out, r.att);
+    appendValue(out, r.vel);
+    out << "\n";
   }
   writeText(path, out.str());
 }

@@ -7,6 +7,9 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+
+#include "../../support/files.h"
 
 using namespace rvio;
 using namespace rvio::eval;
@@ -135,10 +138,15 @@ TEST(ConsistencyFiles, RoundTripAndMalformedRowsNameTheLine) {
   EXPECT_EQ(back[1].P_pos(2, 1), 0.3);
   EXPECT_TRUE(back[1].v_B.isApprox(c.v_B, 1e-9));
 
-  writeNeesCsv(dir + "/radvio_nees.csv", {{c.t_ns, 2.5, 3.25, 1.0}});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  writeNeesCsv(dir + "/radvio_nees.csv", {{c.t_ns, 2.5, 3.25, 1.0}, {c.t_ns + 1, 1.0, 2.0, nan}});
+  EXPECT_NE(rvio::test_support::readFile(dir + "/radvio_nees.csv").find("\n1.234500001,1,2,\n"),
+            std::string::npos)
+      << "a NaN is an empty cell";
   const auto nees = readNeesCsv(dir + "/radvio_nees.csv");
-  ASSERT_EQ(nees.size(), 1u);
+  ASSERT_EQ(nees.size(), 2u);
   EXPECT_EQ(nees[0].att, 3.25);
+  EXPECT_TRUE(std::isnan(nees[1].vel));
 
   std::ofstream(dir + "/bad_nees.csv") << "t,nees_pos,nees_att,nees_vel\n1,2,3,4\n1,2,x,4\n";
   try {

@@ -8,6 +8,8 @@
 //     δp_IB_I [m²] (world frame), δθ_IB [rad²] (q_true = q_est ⊗ Exp(δθ), body side),
 //     δv_B [(m/s)²] (body frame).
 // <config>_nees.csv: t,nees_pos,nees_att,nees_vel, each ~ χ²(3) for a consistent filter.
+// A value that is not finite (a block not positive definite, a diverged estimate) is an empty
+// cell in both files, and reads back as NaN.
 //
 // The errors, in that convention, after aligning the estimate's frame to the ground truth's at
 // the first estimate pose by a translation and a rotation about z (the filter's gauge: its
