@@ -10,6 +10,7 @@
 #include "../../support/files.h"
 #include "rvio/eval/json_io.h"
 #include "rvio/eval/plots.h"
+#include "rvio/eval/run_folder.h"
 #include "rvio/eval/run_metrics.h"
 
 using namespace rvio::eval;
@@ -58,7 +59,7 @@ class CampaignFolder : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  // Runs 0..2 are forest1 with seeds 10, 11, 12; run 3 (seed 13) has no metrics.json.
+  // Runs 0..2 are forest1 with seeds 10, 11, 12, complete; run 3 (seed 13) has no metrics.json.
   std::vector<CampaignRun> writeForestCampaign() {
     std::vector<CampaignRun> runs;
     for (int i = 0; i < 4; ++i) {
@@ -68,7 +69,9 @@ class CampaignFolder : public ::testing::Test {
       r.seed = 10 + static_cast<uint64_t>(i);
       r.run_dir = (dir_ / ("run" + std::to_string(i))).string();
       std::filesystem::create_directories(r.run_dir);
-      if (i < 3) writeRunMetrics(r.run_dir + "/metrics.json", forestRun(i));
+      if (i < 3) {
+        writeRunMetrics(r.run_dir + "/metrics.json", forestRun(i));
+      }
       runs.push_back(r);
     }
     return runs;
@@ -155,7 +158,7 @@ TEST_F(CampaignFolder, FilesHoldEveryRowAndTheStatistics) {
   EXPECT_NE(csv.find("\n1,forest1,,11,vio,failed,9,0.9,18,27,final,lost track\n"),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("\n3,forest1,,13,rrxio,missing,,,,,final,no metrics.json in "),
+  EXPECT_NE(csv.find("\n3,forest1,,13,rrxio,missing,,,,,final,incomplete: no completion marker "),
             std::string::npos)
       << csv;
 
@@ -233,6 +236,29 @@ TEST(CampaignTable, VariantsAreRowsOfTheirOwnInRunOrderAfterThePaperScenarios) {
   EXPECT_NE(md.find("| my_scene (speed_mps=2) | 1 | × (1/1 ×) |"), std::string::npos) << md;
 }
 
+TEST_F(CampaignFolder, RunWhoseManifestSaysWritingIsMissingEvenWithItsMetrics) {
+  std::vector<CampaignRun> runs = writeForestCampaign();
+  std::filesystem::remove_all(runs[2].run_dir);
+  {  // a run killed after writing metrics.json: its manifest still says "writing"
+    OutputFolder claimed = OutputFolder::at(runs[2].run_dir, /*force=*/false, "run folder");
+    writeRunMetrics(runs[2].run_dir + "/metrics.json", forestRun(2));
+  }
+  ASSERT_FALSE(isCompleteOutputFolder(runs[2].run_dir));
+  const CampaignResults r = mergeCampaign(runs);
+  const CampaignCell* radvio = r.find("forest1", "", "radvio");
+  ASSERT_TRUE(radvio);
+  EXPECT_EQ(radvio->completed, 2);
+  EXPECT_EQ(radvio->missing, 2);
+  EXPECT_NEAR(radvio->metric("ape_m")->mean, 0.15, 1e-12);
+  for (const CampaignRow& row : r.rows) {
+    if (row.index == 2) {
+      EXPECT_EQ(row.status, "missing");
+      EXPECT_NE(row.reason.find("manifest.txt does not say the run finished"), std::string::npos)
+          << row.reason;
+    }
+  }
+}
+
 TEST_F(CampaignFolder, MalformedMetricsJsonIsAnErrorNamingTheFile) {
   std::vector<CampaignRun> runs = writeForestCampaign();
   std::ofstream(runs[1].run_dir + "/metrics.json") << "{\"scenario\": \"forest1\",";
@@ -277,14 +303,48 @@ TEST_F(CampaignFolder, IndependentScriptRecomputesTheStatisticsFromTheCsv) {
       << differ.output;
 }
 
+// Each run's NEES of radvio 1, 2, 3 and of vio 4, 5 (failed: left out), 6 at t = 0 and 0.6 s.
+void writeNees(const std::vector<CampaignRun>& runs) {
+  for (int i = 0; i < 3; ++i) {
+    for (const auto& [name, value] :
+         std::vector<std::pair<std::string, double>>{{"radvio", 1.0 + i}, {"vio", 4.0 + i}}) {
+      writeNeesCsv(runs[i].run_dir + "/" + name + "_nees.csv",
+                   {{0, value, 2 * value, 3.0}, {600'000'000, value, value, value}});
+    }
+  }
+}
+
+TEST_F(CampaignFolder, NeesIsAveragedOverTheRunsThatDidNotFail) {
+  const std::vector<CampaignRun> runs = writeForestCampaign();
+  writeNees(runs);
+  const CampaignResults r = mergeCampaign(runs);
+  ASSERT_EQ(r.nees.size(), 2u);  // vio, radvio (rrxio wrote none)
+  EXPECT_EQ(r.nees[0].configuration, "vio");
+  EXPECT_EQ(r.nees[0].runs, 2);
+  ASSERT_EQ(r.nees[0].over_time.size(), 2u);
+  EXPECT_NEAR(r.nees[0].over_time[0].pos, 5.0, 1e-12);  // (4 + 6)/2
+  EXPECT_EQ(r.nees[1].configuration, "radvio");
+  EXPECT_NEAR(r.nees[1].over_time[0].att, 4.0, 1e-12);  // (2 + 4 + 6)/3
+  EXPECT_EQ(r.nees[1].over_time[1].t_s, 0.5);
+  const std::string out = (dir_ / "out").string();
+  writeCampaignResults(r, out);
+  const std::string csv = readFile(out + "/campaign_nees.csv");
+  EXPECT_NE(csv.find("\nforest1,,radvio,0,3,2,4,3,"), std::string::npos) << csv;
+  EXPECT_NE(readFile(out + "/campaign.md").find("| forest1 | RadVIO | 3 | 2.00 | 3.00 | 2.50 |"),
+            std::string::npos)
+      << readFile(out + "/campaign.md");
+}
+
 TEST_F(CampaignFolder, PlotScriptWritesTheBoxPlotsAndFailureRates) {
   if (!pythonHasModule(systemPython(), "matplotlib")) GTEST_SKIP() << "python3-matplotlib missing";
   const std::string out = (dir_ / "out").string();
-  writeCampaignResults(mergeCampaign(writeForestCampaign()), out);
+  const std::vector<CampaignRun> runs = writeForestCampaign();
+  writeNees(runs);
+  writeCampaignResults(mergeCampaign(runs), out);
   const rvio::process::ProcessResult r =
       runPlotScript(std::string(RVIO_SOURCE_DIR) + "/tools/plot_campaign.py", out);
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  for (const char* name : {"campaign_boxplots.png", "campaign_failures.png"}) {
+  for (const char* name : {"campaign_boxplots.png", "campaign_failures.png", "campaign_nees.png"}) {
     EXPECT_GT(std::filesystem::file_size(out + "/figures/" + name), 10000u) << name;
   }
   const rvio::process::ProcessResult missing =
