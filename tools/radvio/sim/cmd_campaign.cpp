@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "campaign_options.h"
+#include "campaign_slurm.h"
 #include "command.h"
 #include "option_checks.h"
 #include "run_common.h"
@@ -66,6 +67,7 @@ struct CampaignArgs {
   std::optional<uint64_t> seeds, seed_base;
   int jobs = 2;
   bool force = false, check = false, figures = false;
+  SlurmCommandArgs slurm;  // --executor slurm, --status, --resume, --merge (campaign_slurm.h)
 };
 
 std::string joined(const std::vector<std::string>& names) {
@@ -90,6 +92,7 @@ int runCampaignCommand(const CampaignArgs& args) {
   options.jobs_at_once = args.jobs;
   options.force = args.force;
   options.only = args.only;
+  if (args.slurm.active()) return runCampaignOnSlurm(args.file, plan, options, args.slurm);
   std::printf("campaign %s: %zu runs (%zu scenarios%s%s), %zu configurations -> %s\n",
               spec.name.c_str(), plan.runs.size(), spec.scenario_files.size(),
               spec.sweep ? (" x " + std::to_string(spec.sweep->values.size()) + " values").c_str()
@@ -128,6 +131,7 @@ CommandRun defineCampaign(CLI::App& cmd) {
       ->type_name("N")
       ->check(integerIn(1, 64))
       ->capture_default_str();
+  addSlurmOptions(cmd, args->slurm);
   cmd.add_flag("--figures", args->figures, "also draw each run's own figures");
   cmd.add_flag("--check", args->check,
                "exit 3 if a scenario's expected outcome over the seeds is not met");
