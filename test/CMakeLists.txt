@@ -4,11 +4,12 @@
 #   unit/tools/      the radvio program's commands end to end on small inputs            (CI)
 #   scenario/        short cut-down scenario runs                                        (CI)
 #   slow/            full-length scenarios                    (on demand: ctest --preset all)
+#   cluster/         campaigns on a real single-node Slurm (tools/cluster/slurm-local; root) (CI)
 include(GoogleTest)
 
 # Each label also gets a target building just its tests: `cmake --build ... --target unit_tests`
 # (the sanitizer build of CI builds only what the unit label runs).
-foreach(label unit scenario slow)
+foreach(label unit scenario slow cluster)
   add_custom_target(${label}_tests)
 endforeach()
 
@@ -53,5 +54,6 @@ rvio_add_tests(unit/harness unit harness)
 rvio_add_tests(unit/tools unit process eval stream estimator)
 rvio_add_tests(scenario scenario process eval harness)
 rvio_add_tests(slow slow process eval)
+rvio_add_tests(cluster cluster process)
 
 add_subdirectory(architecture)
