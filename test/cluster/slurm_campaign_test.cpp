@@ -1,9 +1,10 @@
 // `radvio campaign --executor slurm` against a real single-node Slurm (tools/cluster/slurm-local,
 // Debian slurm-wlm + munge, its own state folder and ports). A 6-run campaign (2 short pipeline
 // flights x 3 seeds, cropped to 2 s) is flown by the local executor, then submitted as a job array
-// with one index cancelled before it runs: the merge job's table lists it missing, --status says
-// 5 done and 1 missing, --resume resubmits that index alone and the merged campaign.csv equals
-// the local one byte for byte; --status then says 6 done. If Slurm cannot start here, the test
+// with index 5 cancelled before it runs and index 1 killed (scancel) mid-flight: the merge job
+// names both without results, --status says 4 done, 1 failed (1), 1 missing (5), --resume
+// resubmits those two alone and the merged campaign.csv equals the local one byte for byte;
+// --status then says 6 done. If Slurm cannot start here, the test
 // fails with slurm-local's reason: it never skips.
 #include <gtest/gtest.h>
 #include <stdlib.h>
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <thread>
 
 #include "rvio/process/process.h"
@@ -59,9 +61,6 @@ bool waitUntilGone(const std::string& job, double timeout_s) {
   }
   return false;
 }
-
-// The csv without a column of clock-measured values, if it has one (campaign.csv has none today).
-std::string withoutClockFields(const std::string& csv) { return csv; }
 
 class SlurmCampaign : public ::testing::Test {
  protected:
@@ -169,24 +168,42 @@ TEST_F(SlurmCampaign, ArrayCancelResumeEqualsLocal) {
   EXPECT_NE(r.output.find("squeue -j " + array + "," + merge), std::string::npos) << r.output;
   auto c = runProcess({"scancel", array + "_5"});
   ASSERT_EQ(c.exit_code, 0) << c.output;
+  // index 1 (short_s2) killed mid-flight: once its folder holds config.yaml it is flying
+  const std::string killed = slurm + "/runs/short_s2";
+  const auto t_wait = Clock::now();
+  while (!fs::exists(killed + "/config.yaml") && secondsSince(t_wait) < 60) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_TRUE(fs::exists(killed + "/config.yaml")) << "task 1 did not start in 60 s";
+  r = radvio({"campaign", file, "--out", slurm, "--status"});
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output,
+                                m,
+                                std::regex("6 runs: (\\d) done, (\\d) running, (\\d) pending, 0 "
+                                           "failed, 1 missing\n")))
+      << r.output;
+  EXPECT_GE(std::stoi(m[2]), 1) << r.output;  // task 1 at least
+  EXPECT_EQ(std::stoi(m[1]) + std::stoi(m[2]) + std::stoi(m[3]), 5) << r.output;
+  c = runProcess({"scancel", array + "_1"});
+  ASSERT_EQ(c.exit_code, 0) << c.output;
   ASSERT_TRUE(waitUntilGone(merge, 120)) << "the merge job " << merge << " did not end in 120 s";
   const double array_s = secondsSince(t0);
-  ASSERT_TRUE(fs::exists(slurm + "/campaign.csv"))
-      << readFile(slurm + "/logs/slurm-merge-" + merge + ".out");
-  EXPECT_NE(readFile(slurm + "/logs/slurm-merge-" + merge + ".out")
-                .find("1 of 6 runs have no results (5)"),
-            std::string::npos);
+  EXPECT_FALSE(fs::exists(killed + "/complete")) << "task 1 ended before it was cancelled";
+  const std::string merge_log = readFile(slurm + "/logs/slurm-merge-" + merge + ".out");
+  ASSERT_TRUE(fs::exists(slurm + "/campaign.csv")) << merge_log;
+  EXPECT_NE(merge_log.find("2 of 6 runs have no results (1,5)"), std::string::npos) << merge_log;
   EXPECT_NE(readFile(slurm + "/logs/slurm-" + array + "_0.out").find("1 flown (0 failed)"),
             std::string::npos)
       << readFile(slurm + "/logs/slurm-" + array + "_0.out");
   r = radvio({"campaign", file, "--out", slurm, "--status"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("6 runs: 5 done, 0 running, 0 pending, 0 failed, 1 missing"),
+  EXPECT_NE(r.output.find("6 runs: 4 done, 0 running, 0 pending, 1 failed, 1 missing"),
             std::string::npos)
       << r.output;
+  EXPECT_NE(r.output.find("\nfailed: 1 "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\nmissing: 5 "), std::string::npos) << r.output;
 
-  // --resume: index 5 alone, and a new merge
+  // --resume: indices 1 and 5 alone, and a new merge
   t0 = Clock::now();
   r = radvio({"campaign",
               file,
@@ -200,13 +217,15 @@ TEST_F(SlurmCampaign, ArrayCancelResumeEqualsLocal) {
               "2",
               "--resume"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("1 of 6 runs as a Slurm array (--array=5%2)"), std::string::npos)
+  EXPECT_NE(r.output.find("2 of 6 runs as a Slurm array (--array=1,5%2)"), std::string::npos)
       << r.output;
   const std::string merge2 = recordedJob(slurm, "merge");
   ASSERT_NE(merge2, merge) << r.output;
   ASSERT_TRUE(waitUntilGone(merge2, 120)) << "the merge job " << merge2 << " did not end in 120 s";
   const double resume_s = secondsSince(t0);
-  EXPECT_EQ(withoutClockFields(readFile(slurm + "/campaign.csv")), withoutClockFields(local_csv));
+  // campaign.csv holds no clock-measured field (wall times are in the runs' own files): all of it
+  EXPECT_EQ(readFile(slurm + "/campaign.csv"), local_csv);
+  EXPECT_EQ(readFile(slurm + "/campaign.md"), readFile(local + "/campaign.md"));
   r = radvio({"campaign", file, "--out", slurm, "--status"});
   EXPECT_NE(r.output.find("6 runs: 6 done, 0 running, 0 pending, 0 failed, 0 missing"),
             std::string::npos)
@@ -215,7 +234,7 @@ TEST_F(SlurmCampaign, ArrayCancelResumeEqualsLocal) {
   EXPECT_NE(r.output.find("nothing resubmitted"), std::string::npos) << r.output;
   std::printf(
       "timing: local executor %.1f s (6 runs, 2 at a time); slurm array+merge %.1f s "
-      "(5 runs, %%2); resume of 1 run + merge %.1f s; test %.1f s\n",
+      "(4 runs and a killed one, %%2); resume of 2 runs + merge %.1f s; test %.1f s\n",
       local_s,
       array_s,
       resume_s,
