@@ -33,12 +33,14 @@ struct SlurmCommandArgs {
 void addSlurmOptions(CLI::App& cmd, SlurmCommandArgs& args);
 
 /// Runs what `args` asks for (args.active()) on the planned campaign of `file`; `options` are the
-/// local runner's (their run arguments make the completion fingerprint). Throws UsageError for
+/// local runner's (their run arguments make the completion fingerprint); `check` (--check): the
+/// merge checks the expected outcomes and exits 3 when one is not met. Throws UsageError for
 /// options that do not go together, std::runtime_error (exit 1) for bad input, each before
 /// anything is submitted.
 int runCampaignOnSlurm(const std::string& file,
                        const sim::CampaignPlan& plan,
                        const sim::CampaignRunOptions& options,
-                       const SlurmCommandArgs& args);
+                       const SlurmCommandArgs& args,
+                       bool check);
 
 }  // namespace rvio::tools

@@ -107,7 +107,9 @@ int runCampaignCommand(const CampaignArgs& args) {
   options.jobs_at_once = args.jobs;
   options.force = args.force;
   options.only = args.only;
-  if (args.slurm.active()) return runCampaignOnSlurm(args.file, plan, options, args.slurm);
+  if (args.slurm.active()) {  // --executor slurm, --status, --merge (cmd_campaign_slurm.cpp)
+    return runCampaignOnSlurm(args.file, plan, options, args.slurm, args.check);
+  }
   std::printf("campaign %s: %zu runs (%zu scenarios%s%s), %zu configurations -> %s\n",
               spec.name.c_str(), plan.runs.size(), spec.scenario_files.size(),
               spec.sweep ? (" x " + std::to_string(spec.sweep->values.size()) + " values").c_str()

@@ -110,8 +110,13 @@ int printStatus(const std::string& file,
   return 0;
 }
 
-int mergeOnly(const sim::CampaignPlan& plan, const sim::CampaignRunOptions& options) {
-  mergeCampaignRuns(plan);
+int mergeOnly(const sim::CampaignPlan& plan, const sim::CampaignRunOptions& options, bool check) {
+  const eval::CampaignResults results = mergeCampaignRuns(plan);
+  if (check) {
+    const int violations = printCampaignViolations(plan, results);
+    std::printf("campaign %s: %d expectations not met\n", plan.spec.name.c_str(), violations);
+    if (violations > 0) return 3;
+  }
   const std::string fingerprint = fingerprintOf(options);
   std::vector<int> absent;
   for (const sim::CampaignRunSpec& run : plan.runs) {
@@ -130,7 +135,8 @@ int mergeOnly(const sim::CampaignPlan& plan, const sim::CampaignRunOptions& opti
 int submit(const std::string& file,
            const sim::CampaignPlan& given,
            const sim::CampaignRunOptions& options,
-           const SlurmCommandArgs& args) {
+           const SlurmCommandArgs& args,
+           bool check) {
   // the nodes see absolute paths only: plan the campaign in its absolute folder
   sim::CampaignPlan plan = given;
   const std::string out_dir = fs::absolute(given.out_dir).lexically_normal().string();
@@ -175,7 +181,9 @@ int submit(const std::string& file,
   const std::string dir = (fs::path(plan.out_dir) / "slurm").string();
   const std::string array_script = dir + "/array.sbatch", merge_script = dir + "/merge.sbatch";
   writeScript(array_script, sim::slurmArrayScript(plan.spec.name, task, so, indices));
-  writeScript(merge_script, sim::slurmMergeScript(plan.spec.name, task, so));
+  sim::SlurmTask merge_task = task;
+  if (check) merge_task.args.push_back("--check");  // the merge job exits 3 when not met
+  writeScript(merge_script, sim::slurmMergeScript(plan.spec.name, merge_task, so));
   const std::string spec = sim::slurmArraySpec(indices, so.max_parallel);
   std::printf("campaign %s: %zu of %zu runs as a Slurm array (--array=%s) -> %s\n",
               plan.spec.name.c_str(),
@@ -254,7 +262,8 @@ void addSlurmOptions(CLI::App& cmd, SlurmCommandArgs& a) {
 int runCampaignOnSlurm(const std::string& file,
                        const sim::CampaignPlan& plan,
                        const sim::CampaignRunOptions& options,
-                       const SlurmCommandArgs& args) {
+                       const SlurmCommandArgs& args,
+                       bool check) {
   const bool slurm = args.executor == "slurm";
   if (!slurm) {
     const std::pair<bool, const char*> slurm_only[] = {
@@ -277,8 +286,8 @@ int runCampaignOnSlurm(const std::string& file,
     throw UsageError("--merge merges here; it does not go with --status or --executor slurm");
   }
   if (args.status) return printStatus(file, plan, options);
-  if (args.merge) return mergeOnly(plan, options);
-  return submit(file, plan, options, args);
+  if (args.merge) return mergeOnly(plan, options, check);
+  return submit(file, plan, options, args, check);
 }
 
 }  // namespace rvio::tools
