@@ -168,13 +168,14 @@ TEST_F(SlurmCampaign, ArrayCancelResumeEqualsLocal) {
   EXPECT_NE(r.output.find("squeue -j " + array + "," + merge), std::string::npos) << r.output;
   auto c = runProcess({"scancel", array + "_5"});
   ASSERT_EQ(c.exit_code, 0) << c.output;
-  // index 1 (short_s2) killed mid-flight: once its folder holds config.yaml it is flying
-  const std::string killed = slurm + "/runs/short_s2";
+  // index 1 (short_s2) killed mid-flight: its task writes the run's config just before the
+  // flight (radvio run makes the run folder only as it ends)
+  const std::string killed = slurm + "/configs/short_s2.yaml";
   const auto t_wait = Clock::now();
-  while (!fs::exists(killed + "/config.yaml") && secondsSince(t_wait) < 60) {
+  while (!fs::exists(killed) && secondsSince(t_wait) < 60) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  ASSERT_TRUE(fs::exists(killed + "/config.yaml")) << "task 1 did not start in 60 s";
+  ASSERT_TRUE(fs::exists(killed)) << "task 1 did not start in 60 s";
   r = radvio({"campaign", file, "--out", slurm, "--status"});
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.output,
@@ -188,7 +189,7 @@ TEST_F(SlurmCampaign, ArrayCancelResumeEqualsLocal) {
   ASSERT_EQ(c.exit_code, 0) << c.output;
   ASSERT_TRUE(waitUntilGone(merge, 120)) << "the merge job " << merge << " did not end in 120 s";
   const double array_s = secondsSince(t0);
-  EXPECT_FALSE(fs::exists(killed + "/complete")) << "task 1 ended before it was cancelled";
+  EXPECT_FALSE(fs::exists(slurm + "/complete/short_s2")) << "task 1 ended before it was cancelled";
   const std::string merge_log = readFile(slurm + "/logs/slurm-merge-" + merge + ".out");
   ASSERT_TRUE(fs::exists(slurm + "/campaign.csv")) << merge_log;
   EXPECT_NE(merge_log.find("2 of 6 runs have no results (1,5)"), std::string::npos) << merge_log;

@@ -271,12 +271,14 @@ std::vector<SlurmRunState> slurmRunStates(const CampaignPlan& plan,
   std::vector<SlurmRunState> out;
   for (const CampaignRunSpec& run : plan.runs) {
     const auto q = queue.find(run.index);
-    if (runComplete(run, fingerprint)) {
+    if (runComplete(plan.out_dir, run, fingerprint)) {
       out.push_back(SlurmRunState::kDone);
     } else if (q != queue.end()) {
       out.push_back(q->second == "pending" ? SlurmRunState::kPending : SlurmRunState::kRunning);
     } else {
-      out.push_back(fs::exists(run.run_dir) ? SlurmRunState::kFailed : SlurmRunState::kMissing);
+      // started (its config written, or its folder made by radvio run) but not complete
+      const bool started = fs::exists(run.run_dir) || fs::exists(runConfigFile(plan.out_dir, run));
+      out.push_back(started ? SlurmRunState::kFailed : SlurmRunState::kMissing);
     }
   }
   return out;

@@ -95,19 +95,24 @@ TEST(SlurmRunStates, FolderAndQueueGiveFailedMissingPendingRunning) {
   fs::remove_all(out);
   const CampaignPlan plan = sixRuns(out);
   ASSERT_EQ(plan.runs.size(), 6u);
-  fs::create_directories(plan.runs[1].run_dir);  // a killed task: a folder without `complete`
+  fs::create_directories(plan.runs[1].run_dir);  // a killed task: a folder without its marker
   fs::create_directories(plan.runs[2].run_dir);  // queued again
+  // a task killed before radvio run made the folder: only its config written
+  fs::create_directories(fs::path(runConfigFile(out, plan.runs[4])).parent_path());
+  std::ofstream(runConfigFile(out, plan.runs[4])) << plan.runs[4].config_yaml;
   const auto s = slurmRunStates(plan, "fp", {{2, "pending"}, {3, "running"}});
   const std::vector<SlurmRunState> want = {SlurmRunState::kMissing,
                                            SlurmRunState::kFailed,
                                            SlurmRunState::kPending,
                                            SlurmRunState::kRunning,
-                                           SlurmRunState::kMissing,
+                                           SlurmRunState::kFailed,
                                            SlurmRunState::kMissing};
   EXPECT_EQ(s, want);
+  // results, but the marker of another program: not done
   fs::create_directories(plan.runs[5].run_dir);
   std::ofstream(plan.runs[5].run_dir + "/metrics.json") << "{}";
-  std::ofstream(plan.runs[5].run_dir + "/complete") << "complete: of another program\n";
+  fs::create_directories(fs::path(runMarkerFile(out, plan.runs[5])).parent_path());
+  std::ofstream(runMarkerFile(out, plan.runs[5])) << "complete: of another program\n";
   EXPECT_EQ(slurmRunStates(plan, "fp", {})[5], SlurmRunState::kFailed);
   EXPECT_STREQ(slurmRunStateName(SlurmRunState::kMissing), "missing");
 }

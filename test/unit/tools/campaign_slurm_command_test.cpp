@@ -93,7 +93,7 @@ TEST(CampaignSlurmCommand, DryRunWritesTheScriptsAndSubmitsNothing) {
   const auto s = radvio({"campaign", file, "--out", out, "--seeds", "2", "--status"});
   ASSERT_EQ(s.exit_code, 0) << s.output;
   EXPECT_NE(s.output.find("4 runs: 0 done, 0 running, 0 pending, 0 failed, 4 missing\n"
-                          "missing: 0-3 (no folder, not queued)\n"),
+                          "missing: 0-3 (never started, not queued)\n"),
             std::string::npos)
       << s.output;
 }

@@ -86,8 +86,8 @@ int printStatus(const std::string& file,
   const std::pair<S, const char*> explained[] = {
       {S::kRunning, ""},
       {S::kPending, ""},
-      {S::kFailed, " (folder without 'complete': killed, timed out or crashed; logs/)"},
-      {S::kMissing, " (no folder, not queued)"}};
+      {S::kFailed, " (started, not complete: killed, timed out or crashed; see logs/)"},
+      {S::kMissing, " (never started, not queued)"}};
   for (const auto& [state, why] : explained) {
     const std::vector<int> idx = indicesIn(states, {state});
     if (!idx.empty()) {
@@ -120,7 +120,7 @@ int mergeOnly(const sim::CampaignPlan& plan, const sim::CampaignRunOptions& opti
   const std::string fingerprint = fingerprintOf(options);
   std::vector<int> absent;
   for (const sim::CampaignRunSpec& run : plan.runs) {
-    if (!sim::runComplete(run, fingerprint)) absent.push_back(run.index);
+    if (!sim::runComplete(plan.out_dir, run, fingerprint)) absent.push_back(run.index);
   }
   if (absent.empty()) return 0;
   std::printf(

@@ -82,8 +82,9 @@ std::map<int, std::string> parseSqueue(const std::string& text);
 enum class SlurmRunState { kDone, kRunning, kPending, kFailed, kMissing };
 const char* slurmRunStateName(SlurmRunState state);
 
-/// Per run of `plan`: done (runComplete), else the queue's pending/running, else failed (its
-/// folder exists without a matching `complete`: killed, timed out, crashed) or missing (no folder).
+/// Per run of `plan`: done (runComplete), else the queue's pending/running, else failed (it
+/// started, its run folder or its DIR/configs/<run>.yaml exists, but has no matching marker
+/// DIR/complete/<run>: killed, timed out, crashed) or missing (neither exists).
 std::vector<SlurmRunState> slurmRunStates(const CampaignPlan& plan,
                                           const std::string& fingerprint,
                                           const std::map<int, std::string>& queue);
