@@ -28,8 +28,11 @@ std::vector<std::string> imageNames(const fs::path& run) {
   std::ifstream csv(run / "cam0.csv");
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "#timestamp [ns],filename");
-  while (std::getline(csv, line)) names.push_back(line.substr(line.find(',') + 1));
+  EXPECT_EQ(line, "#timestamp [ns],filename,exposure_ms,gain_db");
+  while (std::getline(csv, line)) {
+    const size_t a = line.find(','), b = line.find(',', a + 1);
+    names.push_back(line.substr(a + 1, b - a - 1));
+  }
   return names;
 }
 

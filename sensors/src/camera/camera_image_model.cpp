@@ -56,13 +56,109 @@ void applyDepthFog(cv::Mat& radiance, const cv::Mat& range_m, const FogSettings&
     throw std::invalid_argument("applyDepthFog: radiance and range must be CV_32FC1 of one size");
   }
   const float beta = static_cast<float>(fog.beta());
-  const float a = static_cast<float>(fog.airlight);
+  const float a = static_cast<float>(fog.airlight.value_or(0.0));
   for (int v = 0; v < radiance.rows; ++v) {
     float* r = radiance.ptr<float>(v);
     const float* d = range_m.ptr<float>(v);
     for (int u = 0; u < radiance.cols; ++u) {
       const float t = std::isfinite(d[u]) ? std::exp(-beta * d[u]) : 0.0f;  // transmission
       r[u] = r[u] * t + a * (1.0f - t);
+    }
+  }
+}
+
+double horizonRadiance(const FogIllumination& light) {
+  return light.uniform + 0.25 * light.directional + 0.5 * light.sky;
+}
+
+namespace {
+constexpr int kSubsteps = 8;  // midpoint sub-steps per table step
+}
+
+double glowSpotFactor(const OnboardLightSettings& onboard, double psi_rad) {
+  const double cutoff = onboard.cutoff_deg * M_PI / 180.0;
+  if (psi_rad >= cutoff) return 0.0;
+  // smoothstep over the outer fifth of the cone
+  const double x = std::min(1.0, (cutoff - psi_rad) / (kGlowEdge * cutoff));
+  return std::pow(std::cos(psi_rad), onboard.exponent) * x * x * (3.0 - 2.0 * x);
+}
+
+FogScattering::FogScattering(const FogSettings& fog, const OnboardLightSettings& onboard,
+                             const PinholeIntrinsics& k)
+    : beta_(fog.beta()) {
+  if (!onboard.enabled || onboard.intensity <= 0.0) return;
+  // the spot factor of each pixel: cos ψ = 1 / sqrt(1 + x² + y²) along its ray
+  const cv::Mat factors = rayLengthFactors(k);
+  glow_scale_.create(k.height, k.width, CV_32FC1);
+  for (int v = 0; v < k.height; ++v) {
+    const float* f = factors.ptr<float>(v);
+    float* g = glow_scale_.ptr<float>(v);
+    for (int u = 0; u < k.width; ++u) {
+      const double spot = glowSpotFactor(onboard, std::acos(std::min(1.0, 1.0 / f[u])));
+      g[u] = static_cast<float>(0.25 * beta_ * onboard.intensity * spot);
+    }
+  }
+  // ∫ e^{-2βs} / (a0 + a2 s²) ds, tabulated until e^{-2βs} < 1e-7
+  const double a0 = OnboardLightSettings::kAttenuationConstant, a2 = onboard.attenuation_quadratic;
+  const double s_max = 8.0 / beta_;
+  ds_ = std::min(0.01, s_max / 1024.0);
+  const size_t n = static_cast<size_t>(std::ceil(s_max / ds_)) + 1;
+  integral_.resize(n);
+  double sum = 0.0;
+  integral_[0] = 0.0f;
+  const double h = ds_ / kSubsteps;
+  for (size_t i = 1; i < n; ++i) {
+    for (int j = 0; j < kSubsteps; ++j) {
+      const double s = (i - 1) * ds_ + (j + 0.5) * h;
+      sum += h * std::exp(-2.0 * beta_ * s) / (a0 + a2 * s * s);
+    }
+    integral_[i] = static_cast<float>(sum);
+  }
+}
+
+double FogScattering::glowIntegral(double range_m) const {
+  if (integral_.empty()) return 0.0;
+  const double x = range_m / ds_;
+  if (!(x < static_cast<double>(integral_.size() - 1))) return integral_.back();  // also +inf
+  const size_t i = static_cast<size_t>(x);
+  const double w = x - static_cast<double>(i);
+  return (1.0 - w) * integral_[i] + w * integral_[i + 1];
+}
+
+double FogScattering::glow(int u, int v, double range_m) const {
+  if (!hasGlow()) return 0.0;
+  return glow_scale_.at<float>(v, u) * glowIntegral(range_m);
+}
+
+void FogScattering::apply(cv::Mat& radiance, const cv::Mat& range_m,
+                          double horizon_radiance) const {
+  if (radiance.type() != CV_32FC1 || range_m.type() != CV_32FC1 ||
+      radiance.size() != range_m.size() ||
+      (hasGlow() && radiance.size() != glow_scale_.size())) {
+    throw std::invalid_argument(
+        "FogScattering: radiance and range must be CV_32FC1 of the image's size");
+  }
+  const float beta = static_cast<float>(beta_);
+  const float a = static_cast<float>(horizon_radiance);
+  const float inv_ds = static_cast<float>(1.0 / ds_);
+  const float last = integral_.empty() ? 0.0f : static_cast<float>(integral_.size() - 1);
+  for (int v = 0; v < radiance.rows; ++v) {
+    float* r = radiance.ptr<float>(v);
+    const float* d = range_m.ptr<float>(v);
+    const float* g = hasGlow() ? glow_scale_.ptr<float>(v) : nullptr;
+    for (int u = 0; u < radiance.cols; ++u) {
+      const float t = std::isfinite(d[u]) ? std::exp(-beta * d[u]) : 0.0f;  // transmission
+      float out = r[u] * t + a * (1.0f - t);
+      if (g && g[u] > 0.0f) {
+        const float x = std::min(d[u] * inv_ds, last);  // +inf -> the whole ray
+        const size_t i = static_cast<size_t>(x);
+        const float w = x - static_cast<float>(i);
+        const float f = i + 1 < integral_.size()
+                            ? (1.0f - w) * integral_[i] + w * integral_[i + 1]
+                            : integral_.back();
+        out += g[u] * f;
+      }
+      r[u] = out;
     }
   }
 }

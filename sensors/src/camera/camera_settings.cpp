@@ -1,6 +1,7 @@
 #include "rvio/sensors/camera/camera_settings.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace rvio::sensors {
 
@@ -17,13 +18,33 @@ double ExposureSettings::noiseStdDn(double r) const {
 
 namespace {
 
-void readExposure(MapReader r, ExposureSettings& e) {
+std::string msText(double ms) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g ms", ms);
+  return buf;
+}
+
+void readExposure(MapReader r, ExposureSettings& e, double rate_hz) {
   r.optional("exposure_ms", e.exposure_ms, config::positive());
   r.optional("gain_db", e.gain_db, config::range(0.0, 48.0));
   r.optional("full_well_e", e.full_well_e, config::positive());
   r.optional("read_noise_e", e.read_noise_e, config::nonNegative());
   r.optional("black_level_dn", e.black_level_dn, config::range(0.0, 255.0));
   r.optional("noise", e.noise);
+  MapReader a = r.map("auto");
+  AutoExposureSettings& ae = e.auto_exposure;
+  a.optional("enabled", ae.enabled);
+  a.optional("target", ae.target, config::openRange(0.0, 1.0));
+  a.optional("max_exposure_ms", ae.max_exposure_ms, config::positive());
+  a.optional("max_gain_db", ae.max_gain_db, config::range(0.0, 48.0));
+  a.optional("max_step_stops", ae.max_step_stops, config::range(0.01, 10.0));
+  const double period_ms = 1000.0 / rate_hz;
+  if (ae.max_exposure_ms < AutoExposureSettings::kMinExposureMs ||
+      ae.max_exposure_ms > period_ms * (1.0 + 1e-12)) {
+    a.fail("max_exposure_ms", "must lie in [" + msText(AutoExposureSettings::kMinExposureMs) +
+                                  ", " + msText(period_ms) + "] (the frame period, 1000 / rate_hz)");
+  }
+  a.finish();
   r.finish();
 }
 
@@ -53,7 +74,12 @@ void readFog(MapReader r, FogSettings& f) {
   if (r.optional("model", model, config::oneOf({"depth", "gl"}))) {
     f.model = model == "gl" ? FogSettings::Model::kGl : FogSettings::Model::kDepth;
   }
-  r.optional("airlight", f.airlight, config::range(0.0, 1.0));
+  // a number in [0, 1], or `auto`: from the illumination
+  const YAML::Node a = r.raw("airlight");
+  if (a.IsDefined() && !(a.IsScalar() && a.Scalar() == "auto")) {
+    double airlight = 0.0;
+    if (r.optional("airlight", airlight, config::range(0.0, 1.0))) f.airlight = airlight;
+  }
   r.finish();
 }
 
@@ -72,7 +98,7 @@ CameraSettings CameraSettings::read(MapReader& r) {
   if (s.far_m <= s.near_m) r.fail("far_m", "must be greater than near_m");
   r.optional("p_BC_B", s.p_BC_B);
   r.optional("pitch_down_deg", s.pitch_down_deg, config::range(-90.0, 90.0));
-  readExposure(r.map("exposure"), s.exposure);
+  readExposure(r.map("exposure"), s.exposure, s.rate_hz);
   if (s.exposure.exposure_ms * 1e-3 * s.rate_hz > 1.0) {
     r.fail("exposure", "exposure_ms must fit in the frame period (1000 / rate_hz ms)");
   }
@@ -108,6 +134,14 @@ void CameraSettings::write(YAML::Emitter& out) const {
   put(out, "read_noise_e", exposure.read_noise_e);
   put(out, "black_level_dn", exposure.black_level_dn);
   put(out, "noise", exposure.noise);
+  const AutoExposureSettings& ae = exposure.auto_exposure;
+  out << YAML::Key << "auto" << YAML::Value << YAML::BeginMap;
+  put(out, "enabled", ae.enabled);
+  put(out, "target", ae.target);
+  put(out, "max_exposure_ms", ae.max_exposure_ms);
+  put(out, "max_gain_db", ae.max_gain_db);
+  put(out, "max_step_stops", ae.max_step_stops);
+  out << YAML::EndMap;
   out << YAML::EndMap << YAML::Key << "lighting" << YAML::Value << YAML::BeginMap;
   put(out, "ambient", lighting.ambient);
   put(out, "headlight", lighting.headlight);
@@ -123,7 +157,11 @@ void CameraSettings::write(YAML::Emitter& out) const {
   out << YAML::EndMap << YAML::EndMap << YAML::Key << "fog" << YAML::Value << YAML::BeginMap;
   put(out, "visibility_m", fog.visibility_m);
   put(out, "model", std::string(fog.model == FogSettings::Model::kGl ? "gl" : "depth"));
-  put(out, "airlight", fog.airlight);
+  if (fog.airlight) {
+    put(out, "airlight", *fog.airlight);
+  } else {
+    put(out, "airlight", std::string("auto"));
+  }
   out << YAML::EndMap;
 }
 

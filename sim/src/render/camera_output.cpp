@@ -18,7 +18,7 @@ ImageFolderWriter::ImageFolderWriter(const std::string& run_dir, const std::stri
   const std::string csv = (std::filesystem::path(run_dir) / (camera_name + ".csv")).string();
   csv_ = std::fopen(csv.c_str(), "w");
   if (!csv_) throw std::runtime_error("cannot write " + csv);
-  std::fputs("#timestamp [ns],filename\n", csv_);
+  std::fputs("#timestamp [ns],filename,exposure_ms,gain_db\n", csv_);
 }
 
 ImageFolderWriter::~ImageFolderWriter() {
@@ -32,7 +32,8 @@ void ImageFolderWriter::write(const Image& image) {
   if (!cv::imwrite(path, image.gray, {cv::IMWRITE_PNG_COMPRESSION, 1})) {
     throw std::runtime_error("cannot write " + path);
   }
-  std::fprintf(csv_, "%lld,%s\n", static_cast<long long>(image.t_ns), name.c_str());
+  std::fprintf(csv_, "%lld,%s,%.6g,%.6g\n", static_cast<long long>(image.t_ns), name.c_str(),
+               image.exposure_ms, image.gain_db);
   if (std::ferror(csv_)) throw std::runtime_error("cannot write the stamps in " + dir_ + ".csv");
   ++count_;
 }

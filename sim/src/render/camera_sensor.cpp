@@ -14,12 +14,19 @@ CameraSensor::CameraSensor(const sensors::CameraSettings& settings, uint64_t see
       period_ns_(settings.periodNs()) {
   if (period_ns_ <= 0) throw std::invalid_argument(name + ": rate_hz must be > 0");
   if (settings.blur_subframes < 1) throw std::invalid_argument(name + ": blur_subframes must be >= 1");
+  if (settings.exposure.auto_exposure.enabled) {
+    auto_exposure_ = std::make_unique<sensors::AutoExposure>(settings.exposure);
+  }
+}
+
+const sensors::ExposureSettings& CameraSensor::exposure() const {
+  return auto_exposure_ ? auto_exposure_->current() : settings_.exposure;
 }
 
 TimeNs CameraSensor::subframeTimeNs(uint64_t k, int i) const {
   const int n = settings_.blur_subframes;
   if (n == 1) return frameTimeNs(k);
-  const double exposure_ns = settings_.exposure.exposure_ms * 1e6;
+  const double exposure_ns = exposure().exposure_ms * 1e6;
   return frameTimeNs(k) +
          static_cast<TimeNs>(std::llround(exposure_ns * ((i + 0.5) / n - 0.5)));
 }
@@ -34,7 +41,11 @@ void CameraSensor::sample(const WorldSnapshot& snapshot) {
   if (++subframe_ < settings_.blur_subframes) return;
   Image image;
   image.t_ns = frameTimeNs(frame_);
-  image.gray = imager_->expose(subframes_, frame_);
+  const sensors::ExposureSettings& e = exposure();
+  image.gray = imager_->expose(subframes_, frame_, e);
+  image.exposure_ms = e.exposure_ms;
+  image.gain_db = e.gain_db;
+  if (auto_exposure_) auto_exposure_->update(image.gray);
   subframes_.clear();
   subframe_ = 0;
   ++frame_;

@@ -2,6 +2,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -62,7 +64,8 @@ void SceneLighting::apply(const sensors::LightingSettings& s) {
     m->light_active[i] = o.enabled;
     m->light_cutoff[i] = static_cast<float>(o.cutoff_deg);
     m->light_exponent[i] = static_cast<float>(o.exponent);
-    m->light_attenuation[3 * i + 0] = 0.25f;
+    m->light_attenuation[3 * i + 0] =
+        static_cast<float>(sensors::OnboardLightSettings::kAttenuationConstant);
     m->light_attenuation[3 * i + 1] = 0.0f;
     m->light_attenuation[3 * i + 2] = static_cast<float>(o.attenuation_quadratic);
     for (int c = 0; c < 3; ++c) {
@@ -71,6 +74,39 @@ void SceneLighting::apply(const sensors::LightingSettings& s) {
       m->light_ambient[3 * i + c] = 0.0f;
     }
   }
+}
+
+sensors::FogIllumination SceneLighting::fogIllumination(const mjData* data,
+                                                        const double p_I[3]) const {
+  const mjModel* m = model_;
+  // gray as the renderer's RGB -> gray conversion weighs the channels
+  const auto gray = [](const float* c) { return 0.299 * c[0] + 0.587 * c[1] + 0.114 * c[2]; };
+  sensors::FogIllumination light;
+  for (const Light& l : scene_lights_) {
+    const int i = l.id;
+    if (!m->light_active[i]) continue;
+    double factor = 1.0;  // attenuation x spot; directional lights have neither
+    if (!m->light_directional[i]) {
+      double v[3], d2 = 0.0;
+      for (int c = 0; c < 3; ++c) {
+        v[c] = p_I[c] - data->light_xpos[3 * i + c];
+        d2 += v[c] * v[c];
+      }
+      const double d = std::sqrt(d2);
+      const float* att = m->light_attenuation + 3 * i;
+      factor = 1.0 / std::max(att[0] + att[1] * d + att[2] * d2, 1e-9);
+      if (m->light_cutoff[i] < 180.0f && d > 0.0) {
+        const double* dir = data->light_xdir + 3 * i;
+        const double c = (v[0] * dir[0] + v[1] * dir[1] + v[2] * dir[2]) / d;
+        factor *= c >= std::cos(m->light_cutoff[i] * M_PI / 180.0)
+                      ? std::pow(std::max(c, 0.0), m->light_exponent[i])
+                      : 0.0;
+      }
+    }
+    light.uniform += factor * gray(m->light_ambient + 3 * i);
+    light.directional += factor * gray(m->light_diffuse + 3 * i);
+  }
+  return light;
 }
 
 }  // namespace rvio::sim

@@ -117,6 +117,18 @@ TEST(CameraRender, SameSeedSameBytesOtherSeedOtherNoise) {
   EXPECT_EQ(cv::norm(a, d, cv::NORM_INF), 0.0);
 }
 
+// 360x270, every light off, a long exposure (20 ms) at a high gain, noise on
+CameraSettings allLightsOff(double gain_db) {
+  CameraSettings cs;
+  cs.width = 360;
+  cs.height = 270;
+  cs.exposure.exposure_ms = 20;
+  cs.exposure.gain_db = gain_db;
+  cs.lighting.ambient = cs.lighting.headlight = cs.lighting.sky = 0;
+  cs.lighting.scene_lights = false;
+  return cs;
+}
+
 int fastCorners(const cv::Mat& img, std::vector<cv::KeyPoint>* out = nullptr) {
   std::vector<cv::KeyPoint> kps;
   cv::FAST(img, kps, 20, true);
@@ -128,13 +140,7 @@ TEST(CameraRender, DarknessHasNoCornersAndTheOnboardLightOnlyNearOnes) {
   test::CameraRig rig(scenes::generateScene({"indoor", 1, {}}));
   // in a room of the level, looking along a row of doors
   rig.lookAlongX({3.5, 3.0, 1.4});
-  CameraSettings cs;
-  cs.width = 360;
-  cs.height = 270;
-  cs.exposure.exposure_ms = 20;  // the camera gives all it has
-  cs.exposure.gain_db = 12;
-  cs.lighting.ambient = cs.lighting.headlight = cs.lighting.sky = 0;
-  cs.lighting.scene_lights = false;
+  CameraSettings cs = allLightsOff(12);  // the camera gives all it has
   sim::CameraImager dark(rig.model(), "cam0", cs, 7);
   const cv::Mat night = dark.renderImage(rig.data(), 0);
   EXPECT_EQ(fastCorners(night), 0);
@@ -192,6 +198,71 @@ TEST(CameraRender, FogContrastFallsToTwoPercentAtTheVisibility) {
   EXPECT_NEAR(ratios.back(), 0.02, 0.004);  // e^{-3.912} at the visibility distance
   // at 1 m the patches lie 0.5 m off the axis: range 1.118 m
   EXPECT_NEAR(ratios.front(), std::exp(-3.912 / visibility * std::sqrt(1.25)), 0.005);
+}
+
+TEST(CameraRender, UniformFogWithNoLightRendersBlackPlusNoise) {
+  test::CameraRig rig(scenes::generateScene({"fog_rooms", 1, {}}));
+  rig.lookAlongX({4.5, 4.0, 1.5});
+  CameraSettings cs = allLightsOff(24);
+  cs.fog.visibility_m = 3;
+  sim::CameraImager cam(rig.model(), "cam0", cs, 4);
+  const cv::Mat radiance = cam.renderRadiance(rig.data());
+  EXPECT_EQ(cam.lastHorizonRadiance(), 0.0);
+  EXPECT_EQ(cv::countNonZero(radiance > 0.0f), 0) << "the fog glows with no light";
+  const cv::Mat img = cam.expose({radiance}, 0);
+  cv::Scalar mean, std;
+  cv::meanStdDev(img, mean, std);
+  const double read_std = cs.exposure.noiseStdDn(0.0);
+  EXPECT_NEAR(std[0], read_std, 0.25 * read_std);
+  EXPECT_NEAR(mean[0], cs.exposure.black_level_dn, 0.3);
+  EXPECT_EQ(fastCorners(img), 0);
+}
+
+TEST(CameraRender, FogAirlightFollowsTheLightReachingTheCamera) {
+  // an open void: the fog seen along the axis (nothing hit) is Koschmieder's L_inf
+  CameraSettings cs = darkNoiseless();
+  cs.width = 120;
+  cs.height = 90;
+  cs.lighting.ambient = 0.2;
+  cs.lighting.headlight = 0.4;
+  cs.lighting.sky = 0.6;
+  cs.fog.visibility_m = 5;
+  const double open = 0.2 + 0.4 / 4 + 0.6 / 2, covered = 0.2 + 0.4 / 4;
+  for (const bool roof : {false, true}) {
+    test::CameraRig rig(voidScene(), roof ? "<geom name=\"roof\" type=\"box\" size=\"50 50 0.1\" "
+                                            "pos=\"0 0 4\" material=\"dim\" user=\"1\"/>"
+                                          : "");
+    rig.lookAlongX({0, 0, 0});
+    sim::CameraImager cam(rig.model(), "cam0", cs, 1);
+    const cv::Mat r = cam.renderRadiance(rig.data());
+    const double expected = roof ? covered : open;
+    EXPECT_NEAR(cam.lastHorizonRadiance(), expected, 1e-9) << (roof ? "roof" : "open");
+    EXPECT_NEAR(r.at<float>(45, 60), expected, 1e-6) << (roof ? "roof" : "open");
+  }
+  // the explicit airlight overrides it
+  cs.fog.airlight = 0.75;
+  test::CameraRig rig(voidScene());
+  rig.lookAlongX({0, 0, 0});
+  sim::CameraImager cam(rig.model(), "cam0", cs, 1);
+  EXPECT_NEAR(cam.renderRadiance(rig.data()).at<float>(45, 60), 0.75, 1e-6);
+}
+
+TEST(CameraRender, OnboardLightGlowsInTheFogAlongItsCone) {
+  test::CameraRig rig(voidScene());
+  rig.lookAlongX({0, 0, 0});
+  CameraSettings cs = darkNoiseless();
+  cs.width = 360;
+  cs.height = 270;
+  cs.lighting.scene_lights = false;
+  cs.lighting.onboard.enabled = true;
+  cs.fog.visibility_m = 14;
+  sim::CameraImager cam(rig.model(), "cam0", cs, 1);
+  const cv::Mat r = cam.renderRadiance(rig.data());
+  const sensors::FogScattering fog(cs.fog, cs.lighting.onboard, cam.intrinsics());
+  EXPECT_NEAR(r.at<float>(135, 180), fog.glow(180, 135, INFINITY), 1e-6);
+  EXPECT_GT(r.at<float>(135, 180), 0.1);                 // a visible glow on the axis
+  EXPECT_LT(r.at<float>(135, 270), 0.5 * r.at<float>(135, 180));  // dimmer off it (27°)
+  EXPECT_EQ(r.at<float>(0, 0), 0.0f);                    // dark outside the cone
 }
 
 }  // namespace

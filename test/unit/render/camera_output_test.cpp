@@ -26,7 +26,10 @@ TEST(CameraOutput, ImageFolderAndStamps) {
   {
     ImageFolderWriter w(dir);
     w.write(frame(50'000'000, 10));
-    w.write(frame(100'000'000, 20));
+    Image second = frame(100'000'000, 20);
+    second.exposure_ms = 12.5;  // the auto-exposure's settings of that frame
+    second.gain_db = 3.25;
+    w.write(second);
     EXPECT_EQ(w.count(), 2u);
   }
   const cv::Mat back = cv::imread(dir + "/cam0/100000000.png", cv::IMREAD_UNCHANGED);
@@ -38,9 +41,9 @@ TEST(CameraOutput, ImageFolderAndStamps) {
   std::getline(csv, l1);
   std::getline(csv, l2);
   std::getline(csv, l3);
-  EXPECT_EQ(l1, "#timestamp [ns],filename");
-  EXPECT_EQ(l2, "50000000,50000000.png");
-  EXPECT_EQ(l3, "100000000,100000000.png");
+  EXPECT_EQ(l1, "#timestamp [ns],filename,exposure_ms,gain_db");
+  EXPECT_EQ(l2, "50000000,50000000.png,0,0");
+  EXPECT_EQ(l3, "100000000,100000000.png,12.5,3.25");
 }
 
 TEST(CameraOutput, CamchainHasTheInverseExtrinsicsAndTheIntrinsics) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "rvio/scenes/scene.h"
@@ -108,6 +109,44 @@ TEST(CameraSensor, WorldHasTheOnboardLightAndItWorks) {
   const auto on = fly({{0, 0, 1.5}}, 2.0, 0.1, lit, scene);
   EXPECT_LE(cv::mean(off.back().gray)[0], dark.exposure.black_level_dn + 0.5);
   EXPECT_GT(cv::mean(on.back().gray)[0], cv::mean(off.back().gray)[0] + 5.0);
+}
+
+TEST(CameraSensor, AutoExposureBrightensTheDarkAndTheBlurWindowFollows) {
+  installMujocoHandlers();
+  sensors::CameraSettings cs = small();
+  cs.lighting.ambient = cs.lighting.headlight = cs.lighting.sky = 0;
+  cs.lighting.scene_lights = false;
+  cs.lighting.onboard.enabled = true;
+  cs.blur_subframes = 2;
+  sensors::AutoExposureSettings& a = cs.exposure.auto_exposure;
+  a.enabled = true;
+  a.max_exposure_ms = 20;
+  a.max_gain_db = 24;
+  scenes::SceneXml scene = scenes::generateScene({"flat", 0, {}});
+  scene.worldbody += "<geom name=\"wall\" type=\"box\" size=\"0.1 5 3\" pos=\"2.1 0 2\" user=\"1\"/>";
+  auto world = std::make_shared<const WorldModel>(scene, QuadrotorParams{}, SensorMounts{});
+  auto traj = std::make_shared<const WaypointTrajectory>(std::vector<Eigen::Vector3d>{{0, 0, 1.5}},
+                                                         WaypointTrajectoryOptions{});
+  Simulation sim(world, traj);
+  std::vector<Image> images;
+  auto sensor = std::make_unique<CameraSensor>(cs, 9, [&](const Image& im) { images.push_back(im); });
+  const CameraSensor* cam = sensor.get();
+  sim.add(std::move(sensor));
+  sim.runUntil(1'000'000'000);
+  ASSERT_GE(images.size(), 19u);
+  EXPECT_EQ(images.front().exposure_ms, 5.0);  // the configured start
+  EXPECT_EQ(images.front().gain_db, 0.0);
+  const Image& last = images.back();
+  EXPECT_GT(last.exposure_ms * std::pow(10.0, last.gain_db / 20), 5.0) << "did not brighten";
+  EXPECT_LE(last.exposure_ms, a.max_exposure_ms);
+  EXPECT_LE(last.gain_db, a.max_gain_db);
+  EXPECT_NEAR(sensors::AutoExposure::level(last.gray, cs.exposure.black_level_dn), a.target,
+              0.1 * a.target)
+      << last.exposure_ms << " ms " << last.gain_db << " dB";
+  // the sub-frames of the next frame span its exposure
+  const uint64_t k = cam->framesEmitted();
+  EXPECT_NEAR(static_cast<double>(cam->subframeTimeNs(k, 1) - cam->subframeTimeNs(k, 0)),
+              cam->exposure().exposure_ms * 1e6 / 2, 1.0);
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 // Tests for sensors/src/camera/camera_image_model.cpp, the camera's image model (no rendering):
-// noise statistics, exposure and gain, Koschmieder fog, sub-frame averaging.
+// noise statistics, exposure and gain, Koschmieder fog and its airlight from the illumination, the
+// onboard light's glow against the single-scattering integral, sub-frame averaging.
 #include "rvio/sensors/camera/camera_image_model.h"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 
@@ -115,6 +117,128 @@ TEST(CameraFog, KoschmiederByHand) {
   const double t5 = std::exp(-3.912 * 0.5);
   EXPECT_NEAR(r.at<float>(0, 2), 0.5 * (1 - t5), 1e-6);
   EXPECT_NEAR(r.at<float>(0, 3), 0.5, 1e-6);
+}
+
+TEST(CameraFog, HorizonRadianceOfTheIllumination) {
+  // a white surface under a uniform radiance L shows L, as an infinite fog lit by it
+  EXPECT_DOUBLE_EQ(horizonRadiance({0.3, 0.0, 0.0}), 0.3);
+  // a directional beam: E / 4π against the E / π of a white surface facing it
+  EXPECT_DOUBLE_EQ(horizonRadiance({0.0, 0.4, 0.0}), 0.1);
+  // the sky's half of the sphere
+  EXPECT_DOUBLE_EQ(horizonRadiance({0.0, 0.0, 0.8}), 0.4);
+  // the dusk (ambient 0.04, headlight 0.05, sky 0.15) without scene lights
+  EXPECT_NEAR(horizonRadiance({0.04, 0.05, 0.15}), 0.1275, 1e-12);
+  EXPECT_DOUBLE_EQ(horizonRadiance({}), 0.0);
+}
+
+TEST(CameraFog, UniformFogWithNoLightIsBlackPlusNoise) {
+  FogSettings fog;
+  fog.visibility_m = 3.0;
+  PinholeIntrinsics k;  // 720x540
+  const FogScattering scattering(fog, OnboardLightSettings{}, k);  // onboard light off
+  EXPECT_FALSE(scattering.hasGlow());
+  // black surfaces at 0.5-20 m and open sky, all in the fog
+  cv::Mat radiance(k.height, k.width, CV_32FC1, cv::Scalar(0.0f)), range(radiance.size(), CV_32FC1);
+  for (int v = 0; v < k.height; ++v) {
+    for (int u = 0; u < k.width; ++u) {
+      range.at<float>(v, u) = u < 40 ? std::numeric_limits<float>::infinity() : 0.5f + 0.03f * v;
+    }
+  }
+  scattering.apply(radiance, range, horizonRadiance({}));
+  EXPECT_EQ(cv::countNonZero(radiance), 0);
+  ExposureSettings e;
+  e.exposure_ms = 20;
+  e.gain_db = 24;
+  const cv::Mat img = exposeImage(radiance, e, RandomStream(3, "cam0.noise"), 0);
+  cv::Scalar mean, std;
+  cv::meanStdDev(img, mean, std);
+  // read noise only: 5 e- at 0.41 DN/e- about the black level (2 DN), clamped at 0
+  EXPECT_NEAR(std[0], e.noiseStdDn(0.0), 0.25 * e.noiseStdDn(0.0));
+  EXPECT_NEAR(mean[0], e.black_level_dn, 0.3);
+}
+
+// The onboard light's glow against the single-scattering integral done here by brute force in
+// 3-D: the light at the camera looking along z, a point x = s ω on the pixel's ray gets the
+// irradiance π I spot(ψ) / (a0 + a2 |x|²) e^{-β|x|} with ψ the angle of x off the axis (GL's
+// spot cos(ψ)^n with a soft edge), scatters β / 4π of it towards the camera, attenuated by e^{-βs} on the way back.
+struct GlowCase {
+  const char* name;
+  double visibility_m;
+  int u, v;        // pixel of a 720x540 camera (90° horizontal)
+  double range_m;  // surface range (inf: open)
+};
+
+class CameraOnboardGlow : public ::testing::TestWithParam<GlowCase> {};
+
+double bruteForceGlow(const PinholeIntrinsics& k, const OnboardLightSettings& o, double beta,
+                      int u, int v, double range_m) {
+  const Eigen::Vector3d omega = Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0).normalized();
+  const double end = std::isfinite(range_m) ? range_m : 30.0 / beta;
+  const int n = 400000;
+  const double h = end / n;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d x = (i + 0.5) * h * omega;
+    const double d = x.norm();
+    const double psi = std::acos(x.z() / d), cutoff = o.cutoff_deg * M_PI / 180.0;
+    if (psi >= cutoff) continue;
+    // GL's spot cos(ψ)^n, faded by a smoothstep over the outer fifth of the cone
+    const double edge = std::min(1.0, (cutoff - psi) / (0.2 * cutoff));
+    const double spot = std::pow(std::cos(psi), o.exponent) * edge * edge * (3 - 2 * edge);
+    const double irradiance = M_PI * o.intensity * spot /
+                              (0.25 + o.attenuation_quadratic * d * d) * std::exp(-beta * d);
+    sum += h * beta / (4.0 * M_PI) * irradiance * std::exp(-beta * (i + 0.5) * h);
+  }
+  return sum;
+}
+
+TEST_P(CameraOnboardGlow, MatchesTheSingleScatteringIntegral) {
+  const GlowCase& c = GetParam();
+  FogSettings fog;
+  fog.visibility_m = c.visibility_m;
+  OnboardLightSettings o;
+  o.enabled = true;
+  o.attenuation_quadratic = 0.7;
+  o.exponent = 6;
+  PinholeIntrinsics k;
+  const FogScattering scattering(fog, o, k);
+  const double expected = bruteForceGlow(k, o, fog.beta(), c.u, c.v, c.range_m);
+  // the stated tolerance: 0.2 % of the glow (a tabulated integral in steps <= 1 cm)
+  EXPECT_NEAR(scattering.glow(c.u, c.v, c.range_m), expected, 2e-3 * expected + 1e-9);
+  // and through apply(): a black surface, no other light
+  cv::Mat radiance(k.height, k.width, CV_32FC1, cv::Scalar(0.0f));
+  const cv::Mat range(k.height, k.width, CV_32FC1, cv::Scalar(static_cast<float>(c.range_m)));
+  scattering.apply(radiance, range, 0.0);
+  EXPECT_NEAR(radiance.at<float>(c.v, c.u), expected, 2e-3 * expected + 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    FogsPixelsRanges, CameraOnboardGlow,
+    ::testing::Values(GlowCase{"Dusk14mAxisOpen", 14.0, 360, 270, INFINITY},
+                      GlowCase{"Dusk14mAxisWallAt2m", 14.0, 360, 270, 2.0},
+                      GlowCase{"Dusk14mOffAxis20degWallAt6m", 14.0, 491, 270, 6.0},
+                      GlowCase{"Dense1p5mAxisWallAt0p8m", 1.5, 359, 269, 0.8},
+                      GlowCase{"Dense1p5mCornerOutsideTheCone", 1.5, 0, 0, INFINITY},
+                      GlowCase{"Dusk14mInTheSoftEdge28degOpen", 14.0, 551, 270, INFINITY},
+                      GlowCase{"Light100mOffAxis25degOpen", 100.0, 360, 102, INFINITY}),
+    [](const ::testing::TestParamInfo<GlowCase>& info) { return std::string(info.param.name); });
+
+TEST(CameraOnboardGlow, FallsOffWithTheSurfaceDistanceAndTheConeAngle) {
+  FogSettings fog;
+  fog.visibility_m = 14;
+  OnboardLightSettings o;
+  o.enabled = true;
+  PinholeIntrinsics k;
+  const FogScattering s(fog, o, k);
+  // more fog in front of a farther surface, saturating with the light's 1 / d² reach
+  const double g1 = s.glow(360, 270, 1.0), g3 = s.glow(360, 270, 3.0), g10 = s.glow(360, 270, 10.0);
+  EXPECT_LT(g1, g3);
+  EXPECT_LT(g3 - g1, g1);
+  EXPECT_LT(g10 - g3, 0.2 * g3);
+  EXPECT_NEAR(s.glow(360, 270, INFINITY), g10, 0.05 * g10);
+  // dimmer off the axis, none outside the 30° cone
+  EXPECT_LT(s.glow(560, 270, INFINITY), 0.5 * g10);
+  EXPECT_EQ(s.glow(719, 270, INFINITY), 0.0);
 }
 
 TEST(CameraFog, RangeFromDepthAddsTheOffAxisFactor) {

@@ -21,6 +21,14 @@ CameraSettings readYaml(const std::string& text) {
   return s;
 }
 
+std::string writeYaml(const CameraSettings& s) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  s.write(out);
+  out << YAML::EndMap;
+  return out.c_str();
+}
+
 std::string errorOf(const std::string& text) {
   try {
     readYaml(text);
@@ -58,11 +66,8 @@ TEST(CameraSettingsRead, WriteReadsBackTheSame) {
       "exposure: {gain_db: 9, noise: false}\n"
       "lighting: {sky: 0.3, onboard_light: {enabled: true, exponent: 4}}\n"
       "fog: {visibility_m: 8, model: gl, airlight: 0.6}\n");
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  s.write(out);
-  out << YAML::EndMap;
-  const CameraSettings b = readYaml(out.c_str());
+  const std::string written = writeYaml(s);
+  const CameraSettings b = readYaml(written);
   EXPECT_EQ(b.width, 320);
   EXPECT_EQ(b.blur_subframes, 3);
   EXPECT_EQ(b.pitch_down_deg, 12);
@@ -74,6 +79,27 @@ TEST(CameraSettingsRead, WriteReadsBackTheSame) {
   EXPECT_EQ(b.fog.model, FogSettings::Model::kGl);
   EXPECT_EQ(b.fog.airlight, 0.6);
   EXPECT_EQ(b.fog.visibility_m, 8);
+}
+
+TEST(CameraSettingsRead, AutoExposureAndAutoAirlightReadBack) {
+  const CameraSettings d = readYaml("{}");
+  EXPECT_FALSE(d.exposure.auto_exposure.enabled);  // fixed exposure unless asked
+  EXPECT_FALSE(d.fog.airlight.has_value());        // from the illumination
+  CameraSettings s = readYaml(
+      "exposure: {exposure_ms: 10, auto: {enabled: true, target: 0.3, max_exposure_ms: 25, "
+      "max_gain_db: 18, max_step_stops: 0.5}}\n"
+      "fog: {visibility_m: 14, airlight: auto}\n");
+  const std::string written = writeYaml(s);
+  EXPECT_NE(written.find("airlight: auto"), std::string::npos);
+  const CameraSettings b = readYaml(written);
+  const AutoExposureSettings& a = b.exposure.auto_exposure;
+  EXPECT_TRUE(a.enabled);
+  EXPECT_EQ(a.target, 0.3);
+  EXPECT_EQ(a.max_exposure_ms, 25);
+  EXPECT_EQ(a.max_gain_db, 18);
+  EXPECT_EQ(a.max_step_stops, 0.5);
+  EXPECT_EQ(b.exposure.exposure_ms, 10);
+  EXPECT_FALSE(b.fog.airlight.has_value());
 }
 
 TEST(CameraSettingsRead, ExtrinsicsOfAForwardCamera) {
@@ -101,6 +127,25 @@ TEST(CameraSettingsRead, BadSettingsGetClearErrors) {
             std::string::npos);
   EXPECT_NE(errorOf("resolution: 3").find("'camera.resolution' is not a known key"),
             std::string::npos);
+  // auto-exposure: the key and the allowed range
+  for (const char* bad : {"0", "1", "1.5", "-0.2"}) {
+    const std::string e = errorOf(std::string("exposure: {auto: {target: ") + bad + "}}");
+    EXPECT_NE(e.find("camera.exposure.auto.target"), std::string::npos) << e;
+    EXPECT_NE(e.find("(0, 1)"), std::string::npos) << e;
+  }
+  const std::string too_long = errorOf("exposure: {auto: {enabled: true, max_exposure_ms: 60}}");
+  EXPECT_NE(too_long.find("camera.exposure.auto.max_exposure_ms"), std::string::npos) << too_long;
+  EXPECT_NE(too_long.find("50 ms] (the frame period"), std::string::npos) << too_long;
+  EXPECT_NE(errorOf("rate_hz: 40\nexposure: {auto: {max_exposure_ms: 30}}").find("25 ms]"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("rate_hz: 40\nexposure: {auto: {max_exposure_ms: 25}}"), "");
+  const std::string negative = errorOf("exposure: {auto: {max_gain_db: -3}}");
+  EXPECT_NE(negative.find("camera.exposure.auto.max_gain_db"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("[0, 48]"), std::string::npos) << negative;
+  EXPECT_NE(errorOf("exposure: {auto: {speed: 2}}").find("'camera.exposure.auto.speed' is not a known key"),
+            std::string::npos);
+  EXPECT_NE(errorOf("fog: {airlight: bright}").find("camera.fog.airlight"), std::string::npos);
+  EXPECT_NE(errorOf("fog: {airlight: 1.5}").find("[0, 1]"), std::string::npos);
   // every problem at once, with its line
   const std::string all = errorOf("width: 0\nfov_deg: 190\n");
   EXPECT_NE(all.find("camera.yaml:1:"), std::string::npos);

@@ -22,6 +22,8 @@ struct ImuSample {
 struct Image {
   TimeNs t_ns = 0;
   cv::Mat gray;  ///< CV_8UC1, row-major, top row first
+  double exposure_ms = 0.0;  ///< the camera's exposure and gain of this frame (0: not known)
+  double gain_db = 0.0;
 };
 
 /// One radar detection in the radar frame R.

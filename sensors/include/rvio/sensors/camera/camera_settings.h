@@ -3,12 +3,29 @@
 // physical meaning; CameraSettings::read() validates a scenario's `camera:` section.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "rvio/config/yaml_config.h"
 #include "rvio/core/messages.h"
 
 namespace rvio::sensors {
+
+/// Auto-exposure and gain, as machine-vision cameras run it (the Blackfly S's ExposureAuto and
+/// GainAuto): after each frame the controller moves the frame's mean level (DN above black, over
+/// the range 255 - black) towards `target` by at most `max_step_stops` per frame. It lengthens the
+/// exposure first, up to `max_exposure_ms`, then raises the gain, up to `max_gain_db`; darkening,
+/// it lowers the gain first. The next frame uses the new values (one frame of latency).
+struct AutoExposureSettings {
+  bool enabled = false;
+  double target = 0.35;          ///< mean level aimed at, in (0, 1)
+  double max_exposure_ms = 20.0;  ///< <= the frame period (1000 / rate_hz)
+  double max_gain_db = 24.0;     ///< >= 0
+  double max_step_stops = 1.0;   ///< largest change of exposure x gain per frame, in stops (x2)
+  static constexpr double kMinExposureMs = 0.02;
+  /// No change while the level is within this fraction of the target (no flicker from noise).
+  static constexpr double kDeadband = 0.05;
+};
 
 /// Exposure and sensor noise. A rendered value r in [0, 1] is the irradiance relative to the one
 /// that fills the pixel well in the reference exposure (kReferenceExposureMs at 0 dB):
@@ -24,6 +41,9 @@ struct ExposureSettings {
   double read_noise_e = 5.0;
   double black_level_dn = 2.0;
   bool noise = true;  ///< false: the noiseless mean image (for tests and figures)
+  /// With auto.enabled, exposure_ms and gain_db are the first frame's values (clamped to the
+  /// controller's limits).
+  AutoExposureSettings auto_exposure;
 
   /// Electrons per unit rendered value.
   double electronsPerUnit() const { return full_well_e * exposure_ms / kReferenceExposureMs; }
@@ -34,8 +54,10 @@ struct ExposureSettings {
 };
 
 /// A spotlight on the quadrotor looking along the camera axis; it lights only what is near:
-/// intensity falls with distance d by 1 / (0.25 + a2 d²), close to the inverse-square law.
+/// intensity falls with distance d by 1 / (a0 + a2 d²), a0 = 0.25, close to the inverse-square
+/// law, and with the angle ψ off its axis by cos(ψ)^exponent inside the cone ψ <= cutoff.
 struct OnboardLightSettings {
+  static constexpr double kAttenuationConstant = 0.25;  ///< a0 of GL's 1 / (a0 + a1 d + a2 d²)
   bool enabled = false;
   double cutoff_deg = 30.0;        ///< half-angle of the cone
   double exponent = 8.0;           ///< falloff inside the cone
@@ -55,13 +77,18 @@ struct LightingSettings {
   OnboardLightSettings onboard;
 };
 
-/// Fog. Koschmieder's law on the range d of each pixel: I = J e^{-βd} + A (1 - e^{-βd}),
-/// β = 3.912 / visibility (contrast falls to 2 % at the visibility distance).
+/// Fog. Koschmieder's law on the range d of each pixel: I = J e^{-βd} + L_inf (1 - e^{-βd}),
+/// β = 3.912 / visibility (contrast falls to 2 % at the visibility distance), plus the onboard
+/// light's single-scattering glow (camera_image_model.h: FogScattering). L_inf, the radiance of
+/// a fog of infinite depth, follows the light that reaches the fog; `airlight` replaces the whole
+/// in-scattered light by a constant A (L_inf = A, no glow).
 struct FogSettings {
   enum class Model { kDepth, kGl };  ///< depth buffer post-process, or GL's exponential fog
   double visibility_m = 0.0;  ///< 0: no fog
   Model model = Model::kDepth;
-  double airlight = 0.75;  ///< A, the fog's own brightness as a rendered value in [0, 1]
+  /// A, the fog's own brightness as a rendered value in [0, 1]; unset (`auto`, the default): from
+  /// the illumination.
+  std::optional<double> airlight;
 
   bool enabled() const { return visibility_m > 0.0; }
   double beta() const { return 3.912 / visibility_m; }

@@ -1,5 +1,6 @@
 // What `radvio sim` writes of the camera:
-//   cam0/<t_ns>.png   the 8-bit images (EuRoC/ASL layout), cam0.csv "#timestamp [ns],filename"
+//   cam0/<t_ns>.png   the 8-bit images (EuRoC/ASL layout), cam0.csv
+//                     "#timestamp [ns],filename,exposure_ms,gain_db" (the frame's exposure, gain)
 //   camchain.yaml     Kalibr camchain: T_cam_imu (p_C = T_cam_imu p_B), pinhole intrinsics
 //                     [fx, fy, cx, cy], resolution, no distortion, timeshift 0
 //   preview.png       a contact sheet: a grid of frames spread over the run, each with its time

@@ -1,7 +1,8 @@
 // The camera on the lockstep clock: 8-bit images at rate_hz, stamped at mid-exposure.
 //
 // Timing: frame k is exposed over [t_k − T/2, t_k + T/2] around t_k = (k + 1)·period (T the
-// exposure time). Without motion blur it is rendered at the physics step at t_k; with K sub-frames
+// exposure time: fixed, or set by the auto-exposure from the frames before, so that the motion
+// blur grows with it). Without motion blur it is rendered at the physics step at t_k; with K sub-frames
 // (blur_subframes) at the steps at or after t_k − T/2 + (i + ½)·T/K, i = 0..K−1, and the average
 // exposed once. The image carries t_k either way.
 //
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "rvio/sensors/camera/camera_auto_exposure.h"
 #include "rvio/sensors/camera/camera_settings.h"
 #include "rvio/sim/render/camera_imager.h"
 #include "rvio/sim/world/clock.h"
@@ -36,6 +38,8 @@ class CameraSensor : public Sensor {
   /// Time of sub-frame i of frame k (before rounding up to the physics step).
   TimeNs subframeTimeNs(uint64_t k, int i) const;
   uint64_t framesEmitted() const { return frame_; }
+  /// The exposure and gain of the next frame (fixed, or the auto-exposure's).
+  const sensors::ExposureSettings& exposure() const;
   const sensors::CameraSettings& settings() const { return settings_; }
   /// Null before the first frame.
   const CameraImager* imager() const { return imager_.get(); }
@@ -50,6 +54,7 @@ class CameraSensor : public Sensor {
   int subframe_ = 0;
   std::vector<cv::Mat> subframes_;
   std::unique_ptr<CameraImager> imager_;
+  std::unique_ptr<sensors::AutoExposure> auto_exposure_;
 };
 
 }  // namespace rvio::sim

@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "rvio/sensors/camera/camera_image_model.h"
 #include "rvio/sensors/camera/camera_settings.h"
 
 struct mjModel_;
+struct mjData_;
 
 namespace rvio::sim {
 
@@ -27,6 +29,11 @@ class SceneLighting {
   /// model has none.
   void apply(const sensors::LightingSettings& settings);
   int sceneLightCount() const { return static_cast<int>(scene_lights_.size()); }
+  /// The light of the scene's lights (as applied) that reaches the point p_I, unoccluded as the
+  /// renderer draws it without shadows: their ambient part as uniform, their diffuse part as
+  /// directional light, each with its GL attenuation and spot factor; `data` gives the lights'
+  /// poses (after mj_kinematics / mj_camlight).
+  sensors::FogIllumination fogIllumination(const mjData_* data, const double p_I[3]) const;
 
  private:
   struct Light {
