@@ -1,11 +1,13 @@
 // Tests for sensors/src/camera/camera_auto_exposure.cpp, the auto-exposure and gain controller:
 // it reaches its target after a step change of the scene's brightness within N frames, never
-// leaves its limits, moves at most its step per frame, and uses exposure before gain.
+// leaves its limits, moves at most its step per frame, uses exposure before gain, and keeps a
+// bright spot on black unclipped.
 #include "rvio/sensors/camera/camera_auto_exposure.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "rvio/sensors/camera/camera_image_model.h"
 
@@ -115,6 +117,36 @@ TEST(CameraAutoExposureLimits, StartIsClampedAndGlareShortensTheExposureToItsFlo
   for (int k = 0; k < 40; ++k) ae.update(white);
   EXPECT_DOUBLE_EQ(ae.current().gain_db, 0.0);
   EXPECT_DOUBLE_EQ(ae.current().exposure_ms, AutoExposureSettings::kMinExposureMs);
+}
+
+TEST(CameraAutoExposureLimits, ABrightSpotOnBlackEndsUnclippedAndSteady) {
+  // the onboard light's glow in a dark fog: 15 % of the frame lit, the rest black; the mean
+  // target is out of reach without clipping the spot
+  cv::Mat spot(60, 80, CV_32FC1, cv::Scalar(0.0f));
+  spot(cv::Rect(0, 0, 80, 9)).setTo(0.05f);
+  AutoExposure ae(autoExposure());
+  const RandomStream rng(6, "cam0.noise");
+  std::vector<double> sensitivity;
+  cv::Mat img;
+  for (int k = 0; k < 40; ++k) {
+    const ExposureSettings& e = ae.current();
+    sensitivity.push_back(e.exposure_ms * std::pow(10.0, e.gain_db / 20.0));
+    img = exposeImage(spot, e, rng, k);
+    ae.update(img);
+  }
+  const double hi = AutoExposure::highlight(img, 2.0);
+  EXPECT_LT(hi, 0.98) << "the spot is clipped";
+  EXPECT_GT(hi, 0.8) << "the spot is left dark";
+  for (size_t k = 30; k < sensitivity.size(); ++k) EXPECT_EQ(sensitivity[k], sensitivity[29]) << k;
+}
+
+TEST(CameraAutoExposureLimits, HighlightIsTheNinetyNinthPercentile) {
+  cv::Mat img(10, 100, CV_8UC1, cv::Scalar(2));
+  img(cv::Rect(0, 0, 2, 10)).setTo(200);  // the brightest 2 %
+  EXPECT_NEAR(AutoExposure::highlight(img, 2.0), 198.0 / 253.0, 1e-12);
+  img(cv::Rect(0, 0, 2, 10)).setTo(2);
+  img(cv::Rect(0, 0, 1, 5)).setTo(255);  // 0.5 %: not a highlight
+  EXPECT_EQ(AutoExposure::highlight(img, 2.0), 0.0);
 }
 
 TEST(CameraAutoExposureLimits, LevelIsTheMeanAboveBlack) {

@@ -13,9 +13,10 @@ namespace rvio::sensors {
 
 /// Auto-exposure and gain, as machine-vision cameras run it (the Blackfly S's ExposureAuto and
 /// GainAuto): after each frame the controller moves the frame's mean level (DN above black, over
-/// the range 255 - black) towards `target` by at most `max_step_stops` per frame. It lengthens the
-/// exposure first, up to `max_exposure_ms`, then raises the gain, up to `max_gain_db`; darkening,
-/// it lowers the gain first. The next frame uses the new values (one frame of latency).
+/// the range 255 - black) towards `target` by at most `max_step_stops` per frame, short of
+/// clipping the brightest 1 % of the pixels. It lengthens the exposure first, up to
+/// `max_exposure_ms`, then raises the gain, up to `max_gain_db`; darkening, it lowers the gain
+/// first. The next frame uses the new values (one frame of latency).
 struct AutoExposureSettings {
   bool enabled = false;
   double target = 0.35;          ///< mean level aimed at, in (0, 1)
