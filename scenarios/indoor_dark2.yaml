@@ -78,7 +78,7 @@ trajectory:
 sensors:
   imu: {rate_hz: 200}
   camera:
-    exposure: {exposure_ms: 10, gain_db: 12}
+    exposure: {auto: {enabled: true, max_gain_db: 12}}
     lighting:
       ambient: 0
       headlight: 0

@@ -108,8 +108,10 @@ SHORT_MEASURED = {
                     radvio=(0.215, 0.0983, 0.243), rrxio=(0.256, 0.0932, 0.46)),
     "forest4": dict(rio=(0.288, 0.158, 0.753), vio=(0.46, 0.287, 0.841),
                     radvio=(0.0946, 0.0494, 0.192), rrxio=(0.156, 0.068, 0.403)),
-    "indoor_dark1": dict(rio=(0.363, 0.17, 1.37), vio=(0.457, 0.341, 0.444),
-                         radvio=(0.301, 0.125, 1.01), rrxio=(0.328, 0.126, 1.16)),
+    # indoor_dark1 under auto-exposure (up to 20 ms, 12 dB; before, 10 ms at 12 dB fixed: vio
+    # 0.457 / 0.341 / 0.444, radvio 0.301 / 0.125 / 1.01, rrxio 0.328 / 0.126 / 1.16)
+    "indoor_dark1": dict(rio=(0.363, 0.17, 1.37), vio=(1.32, 0.799, 2.04),
+                         radvio=(0.331, 0.123, 0.97), rrxio=(0.412, 0.121, 1.44)),
     "indoor_dark2": dict(rio=(0.238, 0.14, 0.675), vio=None,
                          radvio=(0.238, 0.14, 0.675), rrxio=(0.698, 0.327, 1.54)),
     "indoor_fog1": dict(rio=(0.242, 0.248, 0.36), vio=None,
@@ -120,6 +122,9 @@ SHORT_MEASURED = {
                    radvio=(1.14, 0.548, 1), rrxio=(4.73, 2.06, 0.205)),
     "field2": dict(rio=None, vio=(1.51, 0.66, 0.715),
                    radvio=(2.64, 0.683, 0.38), rrxio=(2.01, 0.764, 0.588)),
+    # not a paper sequence: forest1_short at dusk in fog (issue 23), measured at its commit
+    "forest_dusk_fog": dict(rio=(0.396, 0.155, 0.94), vio=(0.202, 0.152, 0.36),
+                            radvio=(0.331, 0.102, 0.89), rrxio=(0.389, 0.193, 1.06)),
 }
 
 # The paper's table (full-length sequences): APE m, RPE@10 m m, drift cm/m; None: ×; "-" where
@@ -162,9 +167,9 @@ def short_expected(name):
     drift_key = "return_to_start_max_cm_per_m" if fog else "drift_max_cm_per_m"
     configs = {}
     for config in ("rio", "vio", "radvio", "rrxio"):
-        measured, paper = SHORT_MEASURED[name][config], PAPER[name][config]
-        paper_text = ("paper: fails" if paper is None else
-                      "paper: works, APE %s RPE %s drift %s" % paper)
+        measured, paper = SHORT_MEASURED[name][config], PAPER.get(name, {}).get(config, "-")
+        paper_text = ("not a paper sequence" if paper == "-" else "paper: fails" if paper is None
+                      else "paper: works, APE %s RPE %s drift %s" % paper)
         if measured is None:
             configs[config] = ("status: failed", "measured: fails; " + paper_text)
             continue
@@ -228,11 +233,26 @@ def main():
         write(out, name, header, scene, path(laps), speed, imu, expect)
         write(short, name + "_short", short_header % (name, "0.6 of a lap of its S-turns"), scene,
               path(0.6), speed, imu, short_expected(name))
+        if name == "forest1":
+            # forest1_short at dusk in a light fog with the onboard light on, the camera starting
+            # at 8 ms, 6 dB under auto-exposure: the fog's airlight follows the dim light, and vio
+            # must track (a fixed airlight of 0.75 at that exposure gave uniformly white frames)
+            dusk = ("sensors:\n  imu: {rate_hz: 200}\n  camera:\n"
+                    "    exposure: {exposure_ms: 8, gain_db: 6, auto: {enabled: true}}\n"
+                    "    lighting: {ambient: 0.04, headlight: 0.05, sky: 0.15, "
+                    "onboard_light: {enabled: true}}\n    fog: {visibility_m: 14}\n")
+            write(short, "forest_dusk_fog_short", "forest1_short at dusk in a light fog (visibility "
+                  "14 m), the onboard light on, auto-exposure (not a paper sequence).", scene,
+                  path(0.6), speed, dusk, short_expected("forest_dusk_fog"))
 
-    # In the dark the camera runs as its auto-exposure would: 10 ms at 12 dB (default 5 ms, 0 dB).
-    # At the default exposure the onboard-lit walls reach only 6-21 DN and FAST finds no corner.
-    dark = ("sensors:\n  imu: {rate_hz: 200}\n  camera:\n"
-            "    exposure: {exposure_ms: 10, gain_db: 12}\n    lighting:\n      ambient: 0\n"
+    # In the dark and in the fog the camera runs its auto-exposure and gain (frame mean to 0.35,
+    # up to 20 ms, then up to 12 dB, one stop per frame); the daylight scenarios keep the fixed
+    # 5 ms at 0 dB. At 5 ms, 0 dB the onboard-lit walls reach only 6-21 DN and FAST finds no
+    # corner. The gain stops at 12 dB: up to 24 dB vio's FAST (threshold 5) picks up the noise in
+    # indoor_dark1_short (APE 2.7 m against 1.3 m at 12 dB).
+    auto_exposure = "    exposure: {auto: {enabled: true, max_gain_db: 12}}\n"
+    dark = ("sensors:\n  imu: {rate_hz: 200}\n  camera:\n" + auto_exposure +
+            "    lighting:\n      ambient: 0\n"
             "      headlight: 0\n      scene_lights: false\n      sky: 0\n"
             "      onboard_light: {enabled: %s}\n")
     ring = [(0, 0), (1, 0), (2, 0), (3, 0), (4, 0), (5, 0), (5, 1), (5, 2), (4, 2), (3, 2),
@@ -257,7 +277,8 @@ def main():
               indoor_scene % seed, room_ring(rooms, 7.0, 6.0, 1.3, 0.5), 2.0, dark % light,
               short_expected(name))
 
-    fog = ("sensors:\n  imu: {rate_hz: 200}\n  camera:\n    fog: {visibility_m: 1.5}\n")
+    fog = ("sensors:\n  imu: {rate_hz: 200}\n  camera:\n" + auto_exposure +
+           "    fog: {visibility_m: 1.5}\n")
     # measured at fa47ee5: rio = radvio 0.33 / 0.24 / 0.38 (fog1), 0.30 / 0.22 / 0.63 (fog2);
     # rrxio (paper: fails) works, 1.07 / 0.29 / 2.18 and 1.03 / 0.30 / 2.26
     loop = "status: ok, ape_max_m: 0.6, rpe10_max_m: 0.42, return_to_start_max_cm_per_m: 1.1"

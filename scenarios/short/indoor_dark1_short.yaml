@@ -32,7 +32,7 @@ trajectory:
 sensors:
   imu: {rate_hz: 200}
   camera:
-    exposure: {exposure_ms: 10, gain_db: 12}
+    exposure: {auto: {enabled: true, max_gain_db: 12}}
     lighting:
       ambient: 0
       headlight: 0
@@ -43,6 +43,6 @@ sensors:
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}
 expected:
   rio: {status: ok, ape_max_m: 0.64, rpe10_max_m: 0.3, drift_max_cm_per_m: 2.4}  # measured 0.363 / 0.17 / 1.37; paper: works, APE 0.371 RPE 0.055 drift 0.205
-  vio: {status: ok, ape_max_m: 0.8, rpe10_max_m: 0.6, drift_max_cm_per_m: 0.78}  # measured 0.457 / 0.341 / 0.444; paper: works, APE 0.55 RPE 0.112 drift 0.227
-  radvio: {status: ok, ape_max_m: 0.53, rpe10_max_m: 0.22, drift_max_cm_per_m: 1.8}  # measured 0.301 / 0.125 / 1.01; paper: works, APE 0.476 RPE 0.045 drift 0.22
-  rrxio: {status: ok, ape_max_m: 0.58, rpe10_max_m: 0.23, drift_max_cm_per_m: 2.1}  # measured 0.328 / 0.126 / 1.16; paper: works, APE 0.7 RPE 0.118 drift 0.112
+  vio: {status: ok, ape_max_m: 2.4, rpe10_max_m: 1.4, drift_max_cm_per_m: 3.6}  # measured 1.32 / 0.799 / 2.04; paper: works, APE 0.55 RPE 0.112 drift 0.227
+  radvio: {status: ok, ape_max_m: 0.58, rpe10_max_m: 0.22, drift_max_cm_per_m: 1.7}  # measured 0.331 / 0.123 / 0.97; paper: works, APE 0.476 RPE 0.045 drift 0.22
+  rrxio: {status: ok, ape_max_m: 0.73, rpe10_max_m: 0.22, drift_max_cm_per_m: 2.6}  # measured 0.412 / 0.121 / 1.44; paper: works, APE 0.7 RPE 0.118 drift 0.112

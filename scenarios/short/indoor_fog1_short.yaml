@@ -26,6 +26,7 @@ trajectory:
 sensors:
   imu: {rate_hz: 200}
   camera:
+    exposure: {auto: {enabled: true, max_gain_db: 12}}
     fog: {visibility_m: 1.5}
 # the radar mount prior: a hand measurement, 2.1° off (rotation vector in the radar frame)
 estimator: {radar_rotation_prior_error_deg: [1.0, 1.5, -1.0]}

@@ -57,4 +57,8 @@ INSTANTIATE_TEST_SUITE_P(Paper, ShortScenario,
                                            "indoor_fog2", "field1", "field2"),
                          [](const auto& info) { return std::string(info.param); });
 
+// not a paper sequence: forest1_short at dusk in fog, auto-exposure (docs/simulation.md#camera)
+INSTANTIATE_TEST_SUITE_P(Camera, ShortScenario, ::testing::Values("forest_dusk_fog"),
+                         [](const auto& info) { return std::string(info.param); });
+
 }  // namespace
