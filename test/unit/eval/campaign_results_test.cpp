@@ -158,7 +158,7 @@ TEST_F(CampaignFolder, FilesHoldEveryRowAndTheStatistics) {
   EXPECT_NE(csv.find("\n1,forest1,,11,vio,failed,9,0.9,18,27,final,lost track\n"),
             std::string::npos)
       << csv;
-  EXPECT_NE(csv.find("\n3,forest1,,13,rrxio,missing,,,,,final,incomplete: no completion marker "),
+  EXPECT_NE(csv.find("\n3,forest1,,13,rrxio,missing,,,,,final,no metrics.json in "),
             std::string::npos)
       << csv;
 
